@@ -1,0 +1,98 @@
+#include "readGravitationalAcceleration.H"
+#include "readhRef.H"
+#include "gh.H"
+
+Info<< "Reading field p_rgh\n" << endl;
+volScalarField p_rgh
+(
+    IOobject
+    (
+        "p_rgh",
+        runTime.timeName(),
+        mesh,
+        IOobject::MUST_READ,
+        IOobject::AUTO_WRITE
+    ),
+    mesh
+);
+
+Info<< "Reading field U\n" << endl;
+volVectorField U
+(
+    IOobject
+    (
+        "U",
+        runTime.timeName(),
+        mesh,
+        IOobject::MUST_READ,
+        IOobject::AUTO_WRITE
+    ),
+    mesh
+);
+
+// Face flux of the intrinsic (interstitial) fluid velocity U
+#include "createPhi.H"
+
+// The grains as the fluid sees them: alpha, Us, Kd
+autoPtr<solidPhase> solid(solidPhase::New(mesh));
+const volScalarField& alpha = solid->alpha();
+
+surfaceScalarField alphaf("alphaf", fvc::interpolate(alpha));
+
+// Fluid volume flux alpha U through the faces
+surfaceScalarField alphaPhi
+(
+    IOobject
+    (
+        "alphaPhi",
+        runTime.timeName(),
+        mesh,
+        IOobject::READ_IF_PRESENT,
+        IOobject::AUTO_WRITE
+    ),
+    alphaf*phi
+);
+
+// Kinematic pressure, p = p_rgh + g.(x - hRef)
+volScalarField p
+(
+    IOobject
+    (
+        "p",
+        runTime.timeName(),
+        mesh,
+        IOobject::NO_READ,
+        IOobject::AUTO_WRITE
+    ),
+    p_rgh + gh
+);
+
+label pRefCell = 0;
+scalar pRefValue = 0.0;
+setRefCell(p, p_rgh, pimple.dict(), pRefCell, pRefValue);
+mesh.setFluxRequired(p_rgh.name());
+
+if (pimple.consistent())
+{
+    FatalIOErrorInFunction(pimple.dict())
+        << "nscdPimpleFoam does not implement the SIMPLEC variant: remove the"
+        << " entry 'consistent' or set it to false" << exit(FatalIOError);
+}
+
+singlePhaseTransportModel laminarTransport(U, phi);
+
+autoPtr<PhaseIncompressibleTurbulenceModel<singlePhaseTransportModel>>
+turbulence
+(
+    PhaseIncompressibleTurbulenceModel<singlePhaseTransportModel>::New
+    (
+        alpha,
+        U,
+        alphaPhi,
+        phi,
+        laminarTransport
+    )
+);
+
+#include "createMRF.H"
+#include "createFvOptions.H"

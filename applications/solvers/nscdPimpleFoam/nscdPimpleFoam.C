@@ -1,0 +1,104 @@
+/*---------------------------------------------------------------------------*\
+    nscdFoam: OpenFOAM + Non-Smooth Contact Dynamics for immersed granular flows
+    SPDX-License-Identifier: GPL-3.0-or-later
+
+Application
+    nscdPimpleFoam
+
+Group
+    grpLagrangianSolvers
+
+Description
+    Transient solver for an incompressible fluid flowing through and around
+    grains: the porosity-weighted (volume-averaged) Navier-Stokes equations
+    with mixture continuity div(alpha U + (1 - alpha) Us) = 0, the p_rgh
+    formulation, and the drag implicit in the momentum matrix. The solid phase
+    (alpha, Us, Kd) comes from the run-time selected solidPhase of
+    constant/nscdProperties; with `solidPhase none` the equations are exactly
+    those of pimpleFoam.
+
+    One time step (DESIGN.md section 3): store the solid state, then in each
+    PIMPLE outer corrector update the solid phase from the current flow,
+    solve the momentum predictor and the pressure correctors.
+
+\*---------------------------------------------------------------------------*/
+
+#include "fvCFD.H"
+#include "singlePhaseTransportModel.H"
+#include "PhaseIncompressibleTurbulenceModel.H"
+#include "pimpleControl.H"
+#include "fvOptions.H"
+#include "solidPhase.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Transient solver for incompressible flow through grains:"
+        " porosity-weighted PIMPLE with implicit drag."
+    );
+
+    #include "postProcess.H"
+
+    #include "addCheckCaseOptions.H"
+    #include "setRootCaseLists.H"
+    #include "createTime.H"
+    #include "createMesh.H"
+    #include "createControl.H"
+    #include "createTimeControls.H"
+    #include "createFields.H"
+    #include "initContinuityErrs.H"
+    #include "CourantNo.H"
+    #include "setInitialDeltaT.H"
+
+    turbulence->validate();
+
+    Info<< "\nStarting time loop\n" << endl;
+
+    while (runTime.run())
+    {
+        #include "readTimeControls.H"
+        #include "CourantNo.H"
+        #include "setDeltaT.H"
+
+        ++runTime;
+
+        Info<< "Time = " << runTime.timeName() << nl << endl;
+
+        solid->storeState();
+
+        // --- Pressure-velocity PIMPLE corrector loop
+        while (pimple.loop())
+        {
+            if (solid->active())
+            {
+                solid->correct(U, p);
+                alphaf = fvc::interpolate(alpha);
+            }
+
+            #include "UEqn.H"
+
+            // --- Pressure corrector loop
+            while (pimple.correct())
+            {
+                #include "pEqn.H"
+            }
+
+            if (pimple.turbCorr())
+            {
+                laminarTransport.correct();
+                turbulence->correct();
+            }
+        }
+
+        runTime.write();
+
+        runTime.printExecutionTime(Info);
+    }
+
+    Info<< "End\n" << endl;
+
+    return 0;
+}

@@ -1,0 +1,139 @@
+/*---------------------------------------------------------------------------*\
+    nscdFoam: OpenFOAM + Non-Smooth Contact Dynamics for immersed granular flows
+    SPDX-License-Identifier: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "prescribedSolidPhase.H"
+#include "addToRunTimeSelectionTable.H"
+
+namespace Foam
+{
+namespace solidPhases
+{
+    defineTypeNameAndDebug(prescribed, 0);
+    addToRunTimeSelectionTable(solidPhase, prescribed, dictionary);
+}
+}
+
+
+const Foam::Enum<Foam::solidPhases::prescribed::motionType>
+Foam::solidPhases::prescribed::motionTypeNames
+({
+    { motionType::fixed, "static" },
+    { motionType::translating, "translating" },
+});
+
+
+namespace
+{
+
+const Foam::dictionary& coeffsOf
+(
+    const Foam::dictionary& properties,
+    const Foam::word& typeName
+)
+{
+    return properties.subDict(typeName + "Coeffs");
+}
+
+} // End anonymous namespace
+
+
+Foam::solidPhases::prescribed::prescribed
+(
+    const fvMesh& mesh,
+    const dictionary& properties
+)
+:
+    solidPhase
+    (
+        mesh,
+        motionTypeNames.get("motion", coeffsOf(properties, typeName))
+     == motionType::fixed
+    ),
+    motion_(motionTypeNames.get("motion", coeffsOf(properties, typeName))),
+    origin_(Zero),
+    direction_(Zero),
+    dragPerSolidFraction_(0)
+{
+    if (motion_ == motionType::translating)
+    {
+        const dictionary& coeffs = coeffsOf(properties, typeName);
+
+        origin_ = coeffs.get<vector>("origin");
+        direction_ = coeffs.get<vector>("direction");
+        if (mag(direction_) < SMALL)
+        {
+            FatalIOErrorInFunction(coeffs)
+                << "Entry 'direction' must be a non-zero vector, found "
+                << direction_ << exit(FatalIOError);
+        }
+        direction_ /= mag(direction_);
+
+        solidFraction_ = Function1<scalar>::New("solidFraction", coeffs);
+        speed_ = Function1<scalar>::New("speed", coeffs);
+
+        dragPerSolidFraction_ = coeffs.get<scalar>("dragPerSolidFraction");
+        if (!(dragPerSolidFraction_ >= 0))
+        {
+            FatalIOErrorInFunction(coeffs)
+                << "Entry 'dragPerSolidFraction' must be >= 0, found "
+                << dragPerSolidFraction_ << exit(FatalIOError);
+        }
+
+        setTranslatingFields();
+        alpha_.oldTime() = alpha_;
+
+        // Computed, not read: write alpha so that it can be looked at
+        alpha_.writeOpt() = IOobject::AUTO_WRITE;
+    }
+
+    checkFields();
+}
+
+
+void Foam::solidPhases::prescribed::setTranslatingFields()
+{
+    const scalar t = mesh_.time().value();
+
+    // Displacement since time 0; integrate() is exact for the usual Function1s
+    const scalar displacement = speed_->integrate(0, t);
+
+    auto solidFractionAt = [&](const vector& x)
+    {
+        return solidFraction_->value(((x - origin_) & direction_) - displacement);
+    };
+
+    scalarField& alphaI = alpha_.primitiveFieldRef();
+    const vectorField& C = mesh_.C();
+    forAll(alphaI, celli)
+    {
+        alphaI[celli] = 1 - solidFractionAt(C[celli]);
+    }
+    volScalarField::Boundary& alphaBf = alpha_.boundaryFieldRef();
+    forAll(alphaBf, patchi)
+    {
+        const vectorField& Cf = mesh_.C().boundaryField()[patchi];
+        forAll(alphaBf[patchi], facei)
+        {
+            alphaBf[patchi][facei] = 1 - solidFractionAt(Cf[facei]);
+        }
+    }
+
+    Us_ == dimensionedVector("Us", dimVelocity, speed_->value(t)*direction_);
+    Kd_ == dimensionedScalar("Kd", inv(dimTime), dragPerSolidFraction_)*(1 - alpha_);
+}
+
+
+void Foam::solidPhases::prescribed::correct
+(
+    const volVectorField&,
+    const volScalarField&
+)
+{
+    if (motion_ == motionType::translating)
+    {
+        setTranslatingFields();
+        checkFields();
+    }
+}

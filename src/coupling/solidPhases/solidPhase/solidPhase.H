@@ -1,0 +1,128 @@
+/*---------------------------------------------------------------------------*\
+    nscdFoam: OpenFOAM + Non-Smooth Contact Dynamics for immersed granular flows
+    SPDX-License-Identifier: GPL-3.0-or-later
+
+Class
+    Foam::solidPhase
+
+Description
+    What the fluid solver sees of the grains: the fluid volume fraction alpha,
+    the solid-phase velocity Us and the implicit drag coefficient Kd, fields
+    on the fluid mesh, run-time selected by the entry `solidPhase` of
+    constant/nscdProperties.
+
+    The fluid equations (nscdPimpleFoam, DESIGN.md section 2) are
+
+        ddt(alpha U) + div(alphaPhi U) - div(alpha nuEff grad U)
+            = -alpha grad(p_rgh) + Kd (Us - U)
+        div(alpha U + (1 - alpha) Us) = 0
+
+    so Kd is the drag coefficient per unit mixture volume divided by the fluid
+    density (Ksl/rho, units 1/s).
+
+    Life cycle within one time step (DESIGN.md section 3): storeState() once
+    after the time increment, then correct(U, p) at each PIMPLE outer
+    corrector, which re-computes alpha, Us and Kd for the new time level from
+    the stored state.
+
+SourceFiles
+    solidPhase.C
+    solidPhaseNew.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef solidPhase_H
+#define solidPhase_H
+
+#include "nscdOpenFOAMVersion.H"
+#include "volFields.H"
+#include "surfaceFields.H"
+#include "IOdictionary.H"
+#include "runTimeSelectionTables.H"
+
+namespace Foam
+{
+
+class solidPhase
+{
+protected:
+
+    const fvMesh& mesh_;
+
+    //- Fluid volume fraction, in (0, 1]
+    volScalarField alpha_;
+
+    //- Solid-phase velocity [m/s]
+    volVectorField Us_;
+
+    //- Implicit drag coefficient divided by the fluid density [1/s]
+    volScalarField Kd_;
+
+
+    //- Stop with a FatalError naming the field file if alpha is outside
+    //  (0, 1] or Kd is negative
+    void checkFields() const;
+
+public:
+
+    //- Runtime type information
+    TypeName("solidPhase");
+
+    declareRunTimeSelectionTable
+    (
+        autoPtr,
+        solidPhase,
+        dictionary,
+        (const fvMesh& mesh, const dictionary& properties),
+        (mesh, properties)
+    );
+
+
+    // Constructors
+
+        //- Construct the fields alpha, Us, Kd: read from the time directory
+        //  (readFields) or uniform with no solid (alpha 1, Us 0, Kd 0)
+        solidPhase(const fvMesh& mesh, const bool readFields);
+
+        //- No copy
+        solidPhase(const solidPhase&) = delete;
+        void operator=(const solidPhase&) = delete;
+
+
+    //- Select from constant/nscdProperties, entry `solidPhase`
+    static autoPtr<solidPhase> New(const fvMesh& mesh);
+
+
+    virtual ~solidPhase() = default;
+
+
+    // Member Functions
+
+        //- False when there is no solid at all: the solver then runs the
+        //  equations of pimpleFoam and no coupling code.
+        virtual bool active() const = 0;
+
+        const volScalarField& alpha() const { return alpha_; }
+        const volVectorField& Us() const { return Us_; }
+        const volScalarField& Kd() const { return Kd_; }
+
+        //- Solid volume flux (1 - alpha) Us through the faces [m^3/s]
+        virtual tmp<surfaceScalarField> phiSolid() const;
+
+        //- Called once per time step, after the time increment: remember
+        //  the state at the old time level
+        virtual void storeState() {}
+
+        //- Called at each PIMPLE outer corrector: update alpha, Us, Kd to the
+        //  new time level from the fluid velocity U and pressure p
+        virtual void correct
+        (
+            const volVectorField& U,
+            const volScalarField& p
+        ) = 0;
+};
+
+
+} // End namespace Foam
+
+#endif
