@@ -92,12 +92,35 @@ Foam::solidPhases::prescribed::prescribed
 }
 
 
+Foam::scalar Foam::solidPhases::prescribed::displacementAt
+(
+    const scalar t
+) const
+{
+    // Not every Function1 implements integrate() (sine does not in v1912):
+    // composite 3-point Gauss-Legendre, exact for piecewise quintic speeds
+    // on the sub-intervals and accurate to round-off for smooth ones
+    const label nIntervals = 256;
+    const scalar h = t/nIntervals;
+    const scalar offset = 0.5*h*std::sqrt(0.6);
+    scalar sum = 0;
+    for (label i = 0; i < nIntervals; ++i)
+    {
+        const scalar mid = (i + 0.5)*h;
+        sum +=
+            5*speed_->value(mid - offset)
+          + 8*speed_->value(mid)
+          + 5*speed_->value(mid + offset);
+    }
+    return sum*h/18;
+}
+
+
 void Foam::solidPhases::prescribed::setTranslatingFields()
 {
     const scalar t = mesh_.time().value();
 
-    // Displacement since time 0; integrate() is exact for the usual Function1s
-    const scalar displacement = speed_->integrate(0, t);
+    const scalar displacement = displacementAt(t);
 
     auto solidFractionAt = [&](const vector& x)
     {

@@ -76,6 +76,9 @@ private:
         autoPtr<Function1<scalar>> speed_;
         scalar dragPerSolidFraction_;
 
+    //- Distance travelled from time 0 to t, the integral of speed
+    scalar displacementAt(const scalar t) const;
+
     //- Set alpha, Us, Kd for the current time (translating motion)
     void setTranslatingFields();
 
