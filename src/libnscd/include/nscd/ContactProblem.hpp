@@ -1,0 +1,81 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The frictional contact problem of one Moreau-Jean step and its non-linear
+// Gauss-Seidel (NLGS) solver. The problem is self-contained, so it can be
+// dumped to a file and replayed bit-identically by the same solver.
+#pragma once
+
+#include "nscd/Core.hpp"
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace nscd {
+
+struct SolverSettings {
+  // Convergence measure: the energy-weighted quadratic norm of the impulse change
+  // over one sweep relative to that of the impulses themselves,
+  //   residual = sqrt( sum_c dP_c^T W_c dP_c / sum_c P_c^T W_c P_c ),
+  // with W_c = diag(wn, wt, wt) the contact's Delassus block. Why: it has the
+  // units of neither force nor velocity (so one tolerance fits every scene), the
+  // W weighting makes light and heavy grains count by the velocity error they
+  // cause, and it is the quadratic measure LMGC90 uses for NLGS.
+  // Guard for new contacts: a sweep in which any contact changed status
+  // (open <-> closed) never counts as converged, since a newly closed contact has
+  // not yet propagated its impulse to its neighbours.
+  double tolerance = 1e-10;
+  int maxIterations = 10000;
+  double relaxation = 1.0;  // omega in (0, 2): P <- omega P_local + (1 - omega) P_old
+};
+
+struct SolveReport {
+  int iterations = 0;
+  double residual = 0.0;
+  bool converged = true;
+  int activeContacts = 0;  // contacts with a non-zero normal impulse
+};
+
+template<int Dim> struct ContactProblem {
+  using Vec = VecT<Dim>;
+  using AngVec = AngVecT<Dim>;
+  using LocalVec = Eigen::Matrix<double, Dim, 1>;  // (normal, tangent[, tangent2])
+
+  struct Contact {
+    int a = 0, b = 0;  // body indices; the normal points from a to b
+    Vec normal = Vec::Zero();
+    std::array<Vec, Dim - 1> tangent{};  // orthonormal tangent basis (3D: t2 = n x t1)
+    double leverA = 0.0, leverB = 0.0;   // centre-to-contact distances (0 for walls)
+    double wn = 0.0, wt = 0.0;           // Delassus block diag(wn, wt, wt)
+    double friction = 0.0;
+    double targetNormalVelocity = 0.0;   // -e u_n^- (Newton restitution)
+    double gapAtTheta = 0.0;             // g^n + h (1 - theta) u_n^-
+    LocalVec impulse = LocalVec::Zero(); // in: warm start; out: solution
+  };
+
+  // Bodies: grains first, then one body per wall. For fixed grains and walls
+  // the inverse mass and inertia are zero.
+  std::vector<Vec> velocity;             // in: free velocities; out: end-of-step velocities
+  std::vector<AngVec> angularVelocity;   // idem
+  std::vector<double> invMass;           // 1 / (m + h beta) (implicit drag included)
+  std::vector<double> invInertia;
+  std::vector<Contact> contacts;
+  double hTheta = 0.0;                   // h * theta, to predict the end-of-step gap
+
+  // Contact law, per contact c with u the relative velocity at the end of the step:
+  //  open     if gapAtTheta + hTheta u_n(P_n = 0) > 0   (predicted gap positive): P = 0
+  //  otherwise 0 <= P_n  _|_  u_n - targetNormalVelocity >= 0      (Signorini + Newton)
+  //           and Coulomb: |P_t| <= mu P_n, sticking (u_t = 0) or sliding against u_t.
+  // solveNlgs first adds the warm-start impulses to the free velocities, then sweeps.
+};
+
+template<int Dim> SolveReport solveNlgs(ContactProblem<Dim>& problem, const SolverSettings& settings);
+
+// Plain-text dump with every double in C99 hexadecimal float notation (exact).
+template<int Dim> void writeContactProblem(const ContactProblem<Dim>& problem, const std::string& path);
+template<int Dim> ContactProblem<Dim> readContactProblem(const std::string& path);
+
+// Orthonormal tangent basis of a unit normal (Duff et al. 2017, "Building an
+// orthonormal basis, revisited", JCGT 6(1)).
+template<int Dim> std::array<VecT<Dim>, Dim - 1> tangentBasis(const VecT<Dim>& normal);
+
+}  // namespace nscd

@@ -1,0 +1,111 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// nscd::NeighbourSearch -- candidate contact pairs for the NSCD grain engine.
+//
+// Candidate pairs come from a CGAL regular (weighted Delaunay) triangulation of the
+// grain centres, completed by a cheap cell-list pass for the cases the triangulation
+// cannot guarantee (see NeighbourSearch.cpp for the completeness argument).  The set is
+// built with threshold (alert + skin) and cached; it is rebuilt only when some grain has
+// moved more than skin/2 since the last build (Verlet list), or when n, the radii, the
+// alert distance or the periodic box changed.  CGAL is hidden behind a pimpl.
+#ifndef NSCD_NEIGHBOURSEARCH_HPP
+#define NSCD_NEIGHBOURSEARCH_HPP
+
+#include <Eigen/Core>
+
+#include <array>
+#include <memory>
+#include <vector>
+
+namespace nscd {
+
+// A candidate pair (i, j).  The position of j used is x_j + image * L (componentwise,
+// L = hi - lo of the periodic box; image is zero along non-periodic axes).  When image is
+// zero, i < j.  When image is non-zero, i <= j may be i == j (a grain touching its own
+// image in a small box) and each unordered pair-with-image appears once: the pair
+// (j, i, -image) is never listed together with (i, j, image).
+template<int Dim>
+struct CandidatePair {
+    int i, j;
+    std::array<int, Dim> image;
+};
+
+// Periodicity along any subset of axes; lo/hi are only used on periodic axes.
+template<int Dim>
+struct PeriodicBox {
+    std::array<bool, Dim> periodic{};
+    std::array<double, Dim> lo{}, hi{};
+};
+
+// Diagnostics of the last rebuild (additive to the required interface).
+struct NeighbourSearchStats {
+    double triangulationSeconds = 0.0;  // copies + spatial sort + regular triangulation
+    double scanSeconds = 0.0;           // edge scan, anchors, bounded walks, pair tests
+    int nPoints = 0;                    // grains + periodic image copies triangulated
+    int nHidden = 0;                    // points hidden in the regular triangulation
+    int nNotOwnCell = 0;                // points whose anchor had to be searched
+    long long nEdges = 0;               // finite edges of the triangulation
+    long long nIndirectPairs = 0;       // candidate pairs that are NOT triangulation edges
+                                        // (found only by the completing walk)
+};
+
+template<int Dim>
+class NeighbourSearch {
+public:
+    using Vec = Eigen::Matrix<double, Dim, 1>;
+
+    // skin: Verlet skin distance, must be > 0 (and finite); throws std::invalid_argument otherwise.
+    explicit NeighbourSearch(double skin);
+    ~NeighbourSearch();
+    NeighbourSearch(const NeighbourSearch&) = delete;
+    NeighbourSearch& operator=(const NeighbourSearch&) = delete;
+    NeighbourSearch(NeighbourSearch&&) noexcept;
+    NeighbourSearch& operator=(NeighbourSearch&&) noexcept;
+
+    // Periodic box; forces a rebuild at the next update().  Throws std::invalid_argument if
+    // hi <= lo on a periodic axis.
+    void setPeriodicBox(const PeriodicBox<Dim>&);
+
+    // positions/radii of n grains; alert >= 0.  Afterwards every pair with
+    // gap (dist - ri - rj) <= alert is in candidates().  Rebuilds only when some grain moved
+    // more than skin/2 since the last build (or n/radii/alert/box changed); returns true if
+    // rebuilt.  Positions on periodic axes may lie outside [lo, hi); they are wrapped
+    // internally and the image shifts refer to the positions as given.
+    // Throws std::invalid_argument for n < 0, negative alert, negative/non-finite radius,
+    // non-finite position, or a periodic period too small for the search (see .cpp).
+    bool update(const Vec* positions, const double* radii, int n, double alert);
+
+    // Superset of the pairs with gap <= alert (built with threshold alert + skin).
+    const std::vector<CandidatePair<Dim>>& candidates() const;
+
+    int nRebuilds() const;
+
+    double skin() const;
+
+    const NeighbourSearchStats& stats() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+// Brute-force reference, O(n^2) (times the number of periodic images checked), for tests:
+// all pairs with gap <= alert, periodic images included, same conventions as CandidatePair.
+template<int Dim>
+std::vector<CandidatePair<Dim>> bruteForcePairs(const Eigen::Matrix<double, Dim, 1>* x,
+                                                const double* r, int n, double alert,
+                                                const PeriodicBox<Dim>& box);
+
+// Cell-list reference (O(n) for bounded size ratio), same output as bruteForcePairs up to
+// ordering; used by tests at sizes where O(n^2) is too slow.
+template<int Dim>
+std::vector<CandidatePair<Dim>> cellListPairs(const Eigen::Matrix<double, Dim, 1>* x,
+                                              const double* r, int n, double alert,
+                                              const PeriodicBox<Dim>& box);
+
+extern template class NeighbourSearch<2>;
+extern template class NeighbourSearch<3>;
+
+}  // namespace nscd
+
+#endif  // NSCD_NEIGHBOURSEARCH_HPP

@@ -1,0 +1,300 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "nscd/ContactProblem.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <memory>
+#include <sstream>
+
+namespace nscd {
+
+template<> std::array<Eigen::Vector2d, 1> tangentBasis<2>(const Eigen::Vector2d& n) {
+  return {Eigen::Vector2d(-n.y(), n.x())};
+}
+
+template<> std::array<Eigen::Vector3d, 2> tangentBasis<3>(const Eigen::Vector3d& n) {
+  const double sign = std::copysign(1.0, n.z());
+  const double a = -1.0 / (sign + n.z());
+  const double b = n.x() * n.y() * a;
+  const Eigen::Vector3d t1(1.0 + sign * n.x() * n.x() * a, sign * b, -sign * n.x());
+  return {t1, n.cross(t1)};
+}
+
+namespace {
+
+// Relative velocity at the contact point of b with respect to a, in local
+// coordinates (normal, tangents). Rotation adds nothing to the normal part
+// because the normal passes through both centres.
+template<int Dim>
+inline typename ContactProblem<Dim>::LocalVec relativeVelocity(const ContactProblem<Dim>& p,
+                                                               const typename ContactProblem<Dim>::Contact& c,
+                                                               bool withTangent) {
+  typename ContactProblem<Dim>::LocalVec u;
+  const VecT<Dim> dv = p.velocity[c.b] - p.velocity[c.a];
+  u[0] = dv.dot(c.normal);
+  if (!withTangent) {
+    for (int k = 1; k < Dim; ++k) u[k] = 0.0;
+    return u;
+  }
+  if constexpr (Dim == 2) {
+    // omega x (r n) = omega r t in 2D
+    const double spin = c.leverB * p.angularVelocity[c.b] + c.leverA * p.angularVelocity[c.a];
+    u[1] = dv.dot(c.tangent[0]) - spin;
+  } else {
+    // u_t = dv_t - (s x n)_t with s = rB wB + rA wA; (s x n).t1 = s.t2, (s x n).t2 = -s.t1
+    const Eigen::Vector3d s = c.leverB * p.angularVelocity[c.b] + c.leverA * p.angularVelocity[c.a];
+    u[1] = dv.dot(c.tangent[0]) - s.dot(c.tangent[1]);
+    u[2] = dv.dot(c.tangent[1]) + s.dot(c.tangent[0]);
+  }
+  return u;
+}
+
+// Applies a local impulse dP: +dP on b at its contact point, -dP on a.
+template<int Dim>
+inline void applyImpulse(ContactProblem<Dim>& p, const typename ContactProblem<Dim>::Contact& c,
+                         const typename ContactProblem<Dim>::LocalVec& dP, bool withTangent) {
+  VecT<Dim> global = dP[0] * c.normal;
+  if (withTangent)
+    for (int k = 1; k < Dim; ++k) global += dP[k] * c.tangent[k - 1];
+  p.velocity[c.b] += p.invMass[c.b] * global;
+  p.velocity[c.a] -= p.invMass[c.a] * global;
+  if (!withTangent) return;
+  if constexpr (Dim == 2) {
+    // d omega = (-r n) x P / I for b and (r n) x (-P) / I for a; n x P = P_t
+    p.angularVelocity[c.b] -= c.leverB * p.invInertia[c.b] * dP[1];
+    p.angularVelocity[c.a] -= c.leverA * p.invInertia[c.a] * dP[1];
+  } else {
+    const Eigen::Vector3d nCrossP = dP[1] * c.tangent[1] - dP[2] * c.tangent[0];
+    p.angularVelocity[c.b] -= (c.leverB * p.invInertia[c.b]) * nCrossP;
+    p.angularVelocity[c.a] -= (c.leverA * p.invInertia[c.a]) * nCrossP;
+  }
+}
+
+}  // namespace
+
+template<int Dim> SolveReport solveNlgs(ContactProblem<Dim>& p, const SolverSettings& settings) {
+  using LocalVec = typename ContactProblem<Dim>::LocalVec;
+  SolveReport report;
+  const double omega = settings.relaxation;
+
+  for (const auto& c : p.contacts) applyImpulse(p, c, c.impulse, c.friction > 0.0);
+
+  const int nContacts = static_cast<int>(p.contacts.size());
+  if (nContacts == 0) return report;
+  // reciprocals once, so a local solve costs no division in the common case
+  std::vector<double> inverseW(2 * nContacts);
+  for (int k = 0; k < nContacts; ++k) {
+    inverseW[2 * k] = 1.0 / p.contacts[k].wn;
+    inverseW[2 * k + 1] = 1.0 / p.contacts[k].wt;
+  }
+  report.converged = false;
+  for (int iter = 1; iter <= settings.maxIterations; ++iter) {
+    double changeNorm = 0.0, impulseNorm = 0.0;
+    bool statusChanged = false;
+    for (int k = 0; k < nContacts; ++k) {
+      auto& c = p.contacts[k];
+      const bool frictional = c.friction > 0.0;
+      const LocalVec u = relativeVelocity(p, c, frictional);
+      // velocity this contact would see without its own impulse
+      LocalVec uFree = u;
+      uFree[0] -= c.wn * c.impulse[0];
+      for (int d = 1; d < Dim; ++d) uFree[d] -= c.wt * c.impulse[d];
+
+      LocalVec local = LocalVec::Zero();
+      if (c.gapAtTheta + p.hTheta * uFree[0] <= 0.0) {
+        // W is diag(wn, wt, wt): the normal part decouples, then Coulomb in closed form
+        local[0] = std::max(0.0, (c.targetNormalVelocity - uFree[0]) * inverseW[2 * k]);
+        if (frictional && local[0] > 0.0) {
+          double tangentNorm2 = 0.0;
+          for (int d = 1; d < Dim; ++d) {
+            local[d] = -uFree[d] * inverseW[2 * k + 1];  // sticking trial
+            tangentNorm2 += local[d] * local[d];
+          }
+          const double limit = c.friction * local[0];
+          if (tangentNorm2 > limit * limit) {
+            const double scale = limit / std::sqrt(tangentNorm2);  // slide against u_t
+            for (int d = 1; d < Dim; ++d) local[d] *= scale;
+          }
+        }
+      }
+      if (omega != 1.0) local = omega * local + (1.0 - omega) * c.impulse;
+      const LocalVec dP = local - c.impulse;
+      statusChanged = statusChanged || ((local[0] > 0.0) != (c.impulse[0] > 0.0));
+      applyImpulse(p, c, dP, frictional);
+      c.impulse = local;
+
+      double change = c.wn * dP[0] * dP[0], size = c.wn * local[0] * local[0];
+      for (int d = 1; d < Dim; ++d) {
+        change += c.wt * dP[d] * dP[d];
+        size += c.wt * local[d] * local[d];
+      }
+      changeNorm += change;
+      impulseNorm += size;
+    }
+    report.iterations = iter;
+    report.residual = impulseNorm > 0.0 ? std::sqrt(changeNorm / impulseNorm) : (changeNorm > 0.0 ? 1.0 : 0.0);
+    if (report.residual <= settings.tolerance && !statusChanged) {
+      report.converged = true;
+      break;
+    }
+  }
+  for (const auto& c : p.contacts) report.activeContacts += c.impulse[0] > 0.0;
+  return report;
+}
+
+// ---------------------------------------------------------------------------- dump / replay
+
+namespace {
+
+void putDouble(std::ostream& os, double x) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, " %a", x);
+  os << buffer;
+}
+
+class TokenReader {
+ public:
+  explicit TokenReader(const std::string& path) : in_(path) {
+    if (!in_) throw InputError("cannot open contact problem file '" + path + "'");
+  }
+  std::string word() {
+    std::string w;
+    while (true) {
+      if (!(in_ >> w)) throw InputError("contact problem file ended early");
+      if (w[0] != '#') return w;
+      std::string restOfLine;
+      std::getline(in_, restOfLine);
+    }
+  }
+  void expect(const std::string& keyword) {
+    const std::string w = word();
+    if (w != keyword) throw InputError("contact problem file: expected '" + keyword + "', found '" + w + "'");
+  }
+  double real() {
+    const std::string w = word();
+    char* end = nullptr;
+    const double x = std::strtod(w.c_str(), &end);  // strtod reads hexadecimal floats exactly
+    if (end == w.c_str() || *end != '\0') throw InputError("contact problem file: bad number '" + w + "'");
+    return x;
+  }
+  long integer() {
+    const std::string w = word();
+    char* end = nullptr;
+    const long x = std::strtol(w.c_str(), &end, 10);
+    if (end == w.c_str() || *end != '\0') throw InputError("contact problem file: bad integer '" + w + "'");
+    return x;
+  }
+
+ private:
+  std::ifstream in_;
+};
+
+template<int Dim> void putAngular(std::ostream& os, const AngVecT<Dim>& w) {
+  if constexpr (Dim == 2) putDouble(os, w);
+  else for (int d = 0; d < 3; ++d) putDouble(os, w[d]);
+}
+
+template<int Dim> AngVecT<Dim> getAngular(TokenReader& in) {
+  if constexpr (Dim == 2) return in.real();
+  else {
+    Eigen::Vector3d w;
+    for (int d = 0; d < 3; ++d) w[d] = in.real();
+    return w;
+  }
+}
+
+template<class V> void putVec(std::ostream& os, const V& v) {
+  for (int d = 0; d < v.size(); ++d) putDouble(os, v[d]);
+}
+
+template<class V> V getVec(TokenReader& in) {
+  V v;
+  for (int d = 0; d < v.size(); ++d) v[d] = in.real();
+  return v;
+}
+
+}  // namespace
+
+template<int Dim> void writeContactProblem(const ContactProblem<Dim>& p, const std::string& path) {
+  std::ofstream os(path);
+  if (!os) throw InputError("cannot write contact problem file '" + path + "'");
+  os << "nscdContactProblem 1\ndim " << Dim << "\nhTheta";
+  putDouble(os, p.hTheta);
+  os << "\nbodies " << p.velocity.size() << "\n";
+  os << "# velocity[" << Dim << "] angularVelocity[" << (Dim == 2 ? 1 : 3) << "] invMass invInertia\n";
+  for (std::size_t k = 0; k < p.velocity.size(); ++k) {
+    putVec(os, p.velocity[k]);
+    putAngular<Dim>(os, p.angularVelocity[k]);
+    putDouble(os, p.invMass[k]);
+    putDouble(os, p.invInertia[k]);
+    os << "\n";
+  }
+  os << "contacts " << p.contacts.size() << "\n";
+  os << "# a b normal[" << Dim << "] tangents[" << Dim * (Dim - 1)
+     << "] leverA leverB wn wt friction targetNormalVelocity gapAtTheta impulse[" << Dim << "]\n";
+  for (const auto& c : p.contacts) {
+    os << c.a << " " << c.b;
+    putVec(os, c.normal);
+    for (const auto& t : c.tangent) putVec(os, t);
+    for (double x : {c.leverA, c.leverB, c.wn, c.wt, c.friction, c.targetNormalVelocity, c.gapAtTheta})
+      putDouble(os, x);
+    putVec(os, c.impulse);
+    os << "\n";
+  }
+  if (!os) throw InputError("error while writing contact problem file '" + path + "'");
+}
+
+template<int Dim> ContactProblem<Dim> readContactProblem(const std::string& path) {
+  using Vec = VecT<Dim>;
+  TokenReader in(path);
+  in.expect("nscdContactProblem");
+  if (in.integer() != 1) throw InputError("contact problem file '" + path + "': unsupported version");
+  in.expect("dim");
+  if (in.integer() != Dim) throw InputError("contact problem file '" + path + "': wrong dimension");
+  ContactProblem<Dim> p;
+  in.expect("hTheta");
+  p.hTheta = in.real();
+  in.expect("bodies");
+  const long nBodies = in.integer();
+  if (nBodies < 0) throw InputError("contact problem file: negative body count");
+  for (long k = 0; k < nBodies; ++k) {
+    p.velocity.push_back(getVec<Vec>(in));
+    p.angularVelocity.push_back(getAngular<Dim>(in));
+    p.invMass.push_back(in.real());
+    p.invInertia.push_back(in.real());
+  }
+  in.expect("contacts");
+  const long nContacts = in.integer();
+  if (nContacts < 0) throw InputError("contact problem file: negative contact count");
+  for (long k = 0; k < nContacts; ++k) {
+    typename ContactProblem<Dim>::Contact c;
+    c.a = static_cast<int>(in.integer());
+    c.b = static_cast<int>(in.integer());
+    if (c.a < 0 || c.a >= nBodies || c.b < 0 || c.b >= nBodies)
+      throw InputError("contact problem file: contact " + std::to_string(k) + " refers to an unknown body");
+    c.normal = getVec<Vec>(in);
+    for (auto& t : c.tangent) t = getVec<Vec>(in);
+    c.leverA = in.real();
+    c.leverB = in.real();
+    c.wn = in.real();
+    c.wt = in.real();
+    c.friction = in.real();
+    c.targetNormalVelocity = in.real();
+    c.gapAtTheta = in.real();
+    c.impulse = getVec<typename ContactProblem<Dim>::LocalVec>(in);
+    p.contacts.push_back(c);
+  }
+  return p;
+}
+
+template SolveReport solveNlgs<2>(ContactProblem<2>&, const SolverSettings&);
+template SolveReport solveNlgs<3>(ContactProblem<3>&, const SolverSettings&);
+template void writeContactProblem<2>(const ContactProblem<2>&, const std::string&);
+template void writeContactProblem<3>(const ContactProblem<3>&, const std::string&);
+template ContactProblem<2> readContactProblem<2>(const std::string&);
+template ContactProblem<3> readContactProblem<3>(const std::string&);
+
+}  // namespace nscd

@@ -1,0 +1,122 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "PairCandidates.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#if __has_include("nscd/NeighbourSearch.hpp")
+#include "nscd/NeighbourSearch.hpp"
+#define NSCD_HAVE_NEIGHBOUR_SEARCH 1
+#else
+#define NSCD_HAVE_NEIGHBOUR_SEARCH 0
+#endif
+
+namespace nscd::detail {
+
+#if NSCD_HAVE_NEIGHBOUR_SEARCH
+
+// Adapter over the CGAL search. It is recreated whenever the requested alert
+// distance grows, so the superset guarantee never depends on how the search
+// treats a changed alert between rebuilds.
+template<int Dim> struct PairCandidates<Dim>::Impl {
+  double skin;
+  PeriodicBox<Dim> box;
+  double alertInUse = -1.0;
+  std::unique_ptr<NeighbourSearch<Dim>> search;
+};
+
+template<int Dim> const char* PairCandidates<Dim>::backend() { return "CGAL NeighbourSearch"; }
+
+template<int Dim> PairCandidates<Dim>::PairCandidates(double skin) : impl_(std::make_unique<Impl>()) {
+  impl_->skin = skin;
+}
+
+template<int Dim>
+void PairCandidates<Dim>::setPeriodic(const std::array<bool, Dim>& periodic, const Vec& lo, const Vec& hi) {
+  impl_->box.periodic = periodic;
+  for (int d = 0; d < Dim; ++d) {
+    impl_->box.lo[d] = lo[d];
+    impl_->box.hi[d] = hi[d];
+  }
+  impl_->search.reset();
+}
+
+template<int Dim> bool PairCandidates<Dim>::update(const Vec* x, const double* r, int n, double alert) {
+  if (!impl_->search || alert > impl_->alertInUse) {
+    impl_->alertInUse = std::max(alert, 1.5 * impl_->alertInUse);  // hysteresis: avoid a rebuild per step
+    impl_->search = std::make_unique<NeighbourSearch<Dim>>(impl_->skin);
+    impl_->search->setPeriodicBox(impl_->box);
+  }
+  const bool rebuilt = impl_->search->update(x, r, n, impl_->alertInUse);
+  if (rebuilt || pairs_.empty()) {
+    const auto& c = impl_->search->candidates();
+    pairs_.resize(c.size());
+    for (std::size_t k = 0; k < c.size(); ++k) pairs_[k] = GrainPair<Dim>{c[k].i, c[k].j, c[k].image};
+  }
+  if (rebuilt) ++rebuilds_;
+  return rebuilt;
+}
+
+#else
+
+// Brute-force Verlet list: all pairs within alert + skin (nearest periodic
+// image), rebuilt when a grain has moved more than skin / 2 or the alert grew.
+// O(n^2) per rebuild: a stand-in until the CGAL search is in the build.
+template<int Dim> struct PairCandidates<Dim>::Impl {
+  double skin;
+  std::array<bool, Dim> periodic{};
+  VecT<Dim> lo = VecT<Dim>::Zero(), hi = VecT<Dim>::Zero();
+  std::vector<VecT<Dim>> reference;
+  double alertInUse = -1.0;
+};
+
+template<int Dim> const char* PairCandidates<Dim>::backend() { return "brute force"; }
+
+template<int Dim> PairCandidates<Dim>::PairCandidates(double skin) : impl_(std::make_unique<Impl>()) {
+  impl_->skin = skin;
+}
+
+template<int Dim>
+void PairCandidates<Dim>::setPeriodic(const std::array<bool, Dim>& periodic, const Vec& lo, const Vec& hi) {
+  impl_->periodic = periodic;
+  impl_->lo = lo;
+  impl_->hi = hi;
+  impl_->reference.clear();
+}
+
+template<int Dim> bool PairCandidates<Dim>::update(const Vec* x, const double* r, int n, double alert) {
+  Impl& m = *impl_;
+  bool rebuild = static_cast<int>(m.reference.size()) != n || alert > m.alertInUse;
+  const double limit2 = 0.25 * m.skin * m.skin;
+  for (int k = 0; k < n && !rebuild; ++k) rebuild = (x[k] - m.reference[k]).squaredNorm() > limit2;
+  if (!rebuild) return false;
+
+  m.alertInUse = std::max(alert, m.alertInUse);
+  m.reference.assign(x, x + n);
+  pairs_.clear();
+  const Vec period = m.hi - m.lo;
+  const double reach = m.alertInUse + m.skin;
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j) {
+      Vec d = x[j] - x[i];
+      std::array<int, Dim> image{};
+      for (int a = 0; a < Dim; ++a)
+        if (m.periodic[a]) {
+          image[a] = -static_cast<int>(std::lround(d[a] / period[a]));
+          d[a] += image[a] * period[a];
+        }
+      const double reachIJ = r[i] + r[j] + reach;
+      if (d.squaredNorm() <= reachIJ * reachIJ) pairs_.push_back(GrainPair<Dim>{i, j, image});
+    }
+  ++rebuilds_;
+  return true;
+}
+
+#endif
+
+template<int Dim> PairCandidates<Dim>::~PairCandidates() = default;
+
+template class PairCandidates<2>;
+template class PairCandidates<3>;
+
+}  // namespace nscd::detail
