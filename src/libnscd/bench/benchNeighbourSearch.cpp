@@ -3,7 +3,8 @@
 // Benchmark of nscd::NeighbourSearch: rebuild cost per grain (triangulation, then edge scan +
 // anchors + bounded walks = "pair scan"), cached update cost, and the cell-list reference,
 // for 1e3, 1e4, 1e5 grains in 2D and 3D (dense jittered lattice, polydisperse 1:3 radii,
-// non-periodic and fully periodic).  Usage: benchNeighbourSearch [maxN] [repeats]
+// non-periodic and fully periodic).  Times are process CPU time (wall time in brackets), the
+// build/scan split is taken from NeighbourSearch::stats().  Usage: benchNeighbourSearch [maxN] [repeats]
 #include "nscd/NeighbourSearch.hpp"
 
 #include <algorithm>
@@ -12,6 +13,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <random>
 #include <vector>
 
@@ -20,6 +22,13 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// process CPU time: less sensitive than wall time to other jobs sharing the machine
+double cpuNow() {
+    timespec ts;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
 
 // random sequential addition of non-overlapping grains (radii uniform in [rmin, rmax],
 // large first) in a periodic cube of volume fraction `fill`; returns the cube side
@@ -123,17 +132,23 @@ void run(int n0, int kind, bool periodic, int repeats) {
         box.hi[k] = m;
     }
     const double alert = kind == 0 ? 0.02 : 0.01, skin = kind == 0 ? 0.04 : 0.02;
-    double tri = 1e300, scan = 1e300, total = 1e300;
+    double tri = 1e300, scan = 1e300, total = 1e300, cpu = 1e300;
     std::size_t nPairs = 0;
     nscd::NeighbourSearchStats st;
     for (int rep = 0; rep < repeats; ++rep) {
         nscd::NeighbourSearch<D> ns(skin);
         ns.setPeriodicBox(box);
         const auto t0 = Clock::now();
+        const double c0 = cpuNow();
         ns.update(x.data(), r.data(), n, alert);
-        total = std::min(total, since(t0));
-        tri = std::min(tri, ns.stats().triangulationSeconds);
-        scan = std::min(scan, ns.stats().scanSeconds);
+        const double c = cpuNow() - c0, w = since(t0);
+        if (c < cpu) {  // keep the split of the fastest repeat, scaled to its CPU time
+            cpu = c;
+            total = w;
+            const double f = c / std::max(1e-12, ns.stats().triangulationSeconds + ns.stats().scanSeconds);
+            tri = f * ns.stats().triangulationSeconds;
+            scan = f * ns.stats().scanSeconds;
+        }
         nPairs = ns.candidates().size();
         st = ns.stats();
     }
@@ -145,15 +160,15 @@ void run(int n0, int kind, bool periodic, int repeats) {
     const int nc = 20;
     for (int k = 0; k < nc; ++k) ns.update(x.data(), r.data(), n, alert);
     const double cached = since(t1) / nc;
-    const auto t2 = Clock::now();
+    const double c2 = cpuNow();
     const auto ref = nscd::cellListPairs<D>(x.data(), r.data(), n, alert + skin, box);
-    const double cell = since(t2);
+    const double cell = cpuNow() - c2;
     std::printf("%dD %-7s n=%-7d %-8s points=%-7d hidden=%-4d searched=%-5d edges/pt=%5.2f pairs=%-7zu (ref %-7zu) "
-                "| build %6.2f us/grain, pair scan %6.2f us/grain, total %6.2f us/grain | cached update %6.3f "
-                "us/grain | cell list %6.2f us/grain\n",
+                "| CPU: build %6.2f us/grain, pair scan %5.2f us/grain, total %6.2f us/grain (wall %6.2f) | cached "
+                "update %6.3f us/grain | cell-list reference %5.2f us/grain\n",
                 D, kind == 0 ? "lattice" : "RSA1:3", n, periodic ? "periodic" : "open", st.nPoints, st.nHidden, st.nNotOwnCell,
                 static_cast<double>(st.nEdges) / std::max(1, st.nPoints), nPairs, ref.size(), 1e6 * tri / n,
-                1e6 * scan / n, 1e6 * total / n, 1e6 * cached / n, 1e6 * cell / n);
+                1e6 * scan / n, 1e6 * cpu / n, 1e6 * total / n, 1e6 * cached / n, 1e6 * cell / n);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include "nscd/nscd.hpp"
 
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <random>
 
@@ -42,20 +43,22 @@ template<int Dim> void bench(int perSide, int sweeps, double friction) {
   settings.maxIterations = sweeps;
   nscd::ContactProblem<Dim> work = problem;
   nscd::solveNlgs(work, settings);  // warm-up
-  const int repeats = 3;
-  double best = 1e300;
+  const int repeats = 9;  // best of several: the machine may be shared
+  double best = 1e300, bestCpu = 1e300;  // wall and CPU time per sweep
   for (int rep = 0; rep < repeats; ++rep) {
     work = problem;
     const auto t0 = std::chrono::steady_clock::now();
+    const std::clock_t c0 = std::clock();
     const nscd::SolveReport solved = nscd::solveNlgs(work, settings);
+    const double cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     best = std::min(best, seconds / solved.iterations);
+    bestCpu = std::min(bestCpu, cpu / solved.iterations);
   }
-  const double updatesPerSecond = problem.contacts.size() / best;
-  std::printf("%dD  grains %7d  contacts %8zu  friction %.1f  sweep %.3f ms  %.3g contact updates/s"
-              "  (step: detection %.3f s, assembly %.3f s)\n",
-              Dim, count, problem.contacts.size(), friction, 1e3 * best, updatesPerSecond, report.timeDetection,
-              report.timeAssembly);
+  std::printf("%dD  grains %7d  contacts %8zu  friction %.1f  sweep %.3f ms  %.3g contact updates/s wall,"
+              " %.3g per CPU second  (step: detection %.3f s, assembly %.3f s)\n",
+              Dim, count, problem.contacts.size(), friction, 1e3 * best, problem.contacts.size() / best,
+              problem.contacts.size() / bestCpu, report.timeDetection, report.timeAssembly);
 }
 
 }  // namespace

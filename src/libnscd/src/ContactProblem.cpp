@@ -25,15 +25,23 @@ template<> std::array<Eigen::Vector3d, 2> tangentBasis<3>(const Eigen::Vector3d&
 
 namespace {
 
+// Solver-side copy of a body: everything one contact update touches on one body
+// sits in one cache line (3D: 8 doubles).
+template<int Dim> struct SolverBody {
+  VecT<Dim> v;
+  AngVecT<Dim> w;
+  double invMass, invInertia;
+};
+
 // Relative velocity at the contact point of b with respect to a, in local
 // coordinates (normal, tangents). Rotation adds nothing to the normal part
 // because the normal passes through both centres.
 template<int Dim>
-inline typename ContactProblem<Dim>::LocalVec relativeVelocity(const ContactProblem<Dim>& p,
+inline typename ContactProblem<Dim>::LocalVec relativeVelocity(const SolverBody<Dim>& A, const SolverBody<Dim>& B,
                                                                const typename ContactProblem<Dim>::Contact& c,
                                                                bool withTangent) {
   typename ContactProblem<Dim>::LocalVec u;
-  const VecT<Dim> dv = p.velocity[c.b] - p.velocity[c.a];
+  const VecT<Dim> dv = B.v - A.v;
   u[0] = dv.dot(c.normal);
   if (!withTangent) {
     for (int k = 1; k < Dim; ++k) u[k] = 0.0;
@@ -41,11 +49,11 @@ inline typename ContactProblem<Dim>::LocalVec relativeVelocity(const ContactProb
   }
   if constexpr (Dim == 2) {
     // omega x (r n) = omega r t in 2D
-    const double spin = c.leverB * p.angularVelocity[c.b] + c.leverA * p.angularVelocity[c.a];
+    const double spin = c.leverB * B.w + c.leverA * A.w;
     u[1] = dv.dot(c.tangent[0]) - spin;
   } else {
     // u_t = dv_t - (s x n)_t with s = rB wB + rA wA; (s x n).t1 = s.t2, (s x n).t2 = -s.t1
-    const Eigen::Vector3d s = c.leverB * p.angularVelocity[c.b] + c.leverA * p.angularVelocity[c.a];
+    const Eigen::Vector3d s = c.leverB * B.w + c.leverA * A.w;
     u[1] = dv.dot(c.tangent[0]) - s.dot(c.tangent[1]);
     u[2] = dv.dot(c.tangent[1]) + s.dot(c.tangent[0]);
   }
@@ -54,22 +62,22 @@ inline typename ContactProblem<Dim>::LocalVec relativeVelocity(const ContactProb
 
 // Applies a local impulse dP: +dP on b at its contact point, -dP on a.
 template<int Dim>
-inline void applyImpulse(ContactProblem<Dim>& p, const typename ContactProblem<Dim>::Contact& c,
+inline void applyImpulse(SolverBody<Dim>& A, SolverBody<Dim>& B, const typename ContactProblem<Dim>::Contact& c,
                          const typename ContactProblem<Dim>::LocalVec& dP, bool withTangent) {
   VecT<Dim> global = dP[0] * c.normal;
   if (withTangent)
     for (int k = 1; k < Dim; ++k) global += dP[k] * c.tangent[k - 1];
-  p.velocity[c.b] += p.invMass[c.b] * global;
-  p.velocity[c.a] -= p.invMass[c.a] * global;
+  B.v += B.invMass * global;
+  A.v -= A.invMass * global;
   if (!withTangent) return;
   if constexpr (Dim == 2) {
     // d omega = (-r n) x P / I for b and (r n) x (-P) / I for a; n x P = P_t
-    p.angularVelocity[c.b] -= c.leverB * p.invInertia[c.b] * dP[1];
-    p.angularVelocity[c.a] -= c.leverA * p.invInertia[c.a] * dP[1];
+    B.w -= c.leverB * B.invInertia * dP[1];
+    A.w -= c.leverA * A.invInertia * dP[1];
   } else {
     const Eigen::Vector3d nCrossP = dP[1] * c.tangent[1] - dP[2] * c.tangent[0];
-    p.angularVelocity[c.b] -= (c.leverB * p.invInertia[c.b]) * nCrossP;
-    p.angularVelocity[c.a] -= (c.leverA * p.invInertia[c.a]) * nCrossP;
+    B.w -= (c.leverB * B.invInertia) * nCrossP;
+    A.w -= (c.leverA * A.invInertia) * nCrossP;
   }
 }
 
@@ -80,10 +88,23 @@ template<int Dim> SolveReport solveNlgs(ContactProblem<Dim>& p, const SolverSett
   SolveReport report;
   const double omega = settings.relaxation;
 
-  for (const auto& c : p.contacts) applyImpulse(p, c, c.impulse, c.friction > 0.0);
+  const int nBodies = static_cast<int>(p.velocity.size());
+  std::vector<SolverBody<Dim>> bodies(nBodies);
+  for (int k = 0; k < nBodies; ++k)
+    bodies[k] = SolverBody<Dim>{p.velocity[k], p.angularVelocity[k], p.invMass[k], p.invInertia[k]};
+  auto copyBack = [&] {
+    for (int k = 0; k < nBodies; ++k) {
+      p.velocity[k] = bodies[k].v;
+      p.angularVelocity[k] = bodies[k].w;
+    }
+  };
+  for (const auto& c : p.contacts) applyImpulse(bodies[c.a], bodies[c.b], c, c.impulse, c.friction > 0.0);
 
   const int nContacts = static_cast<int>(p.contacts.size());
-  if (nContacts == 0) return report;
+  if (nContacts == 0) {
+    copyBack();
+    return report;
+  }
   // reciprocals once, so a local solve costs no division in the common case
   std::vector<double> inverseW(2 * nContacts);
   for (int k = 0; k < nContacts; ++k) {
@@ -97,7 +118,9 @@ template<int Dim> SolveReport solveNlgs(ContactProblem<Dim>& p, const SolverSett
     for (int k = 0; k < nContacts; ++k) {
       auto& c = p.contacts[k];
       const bool frictional = c.friction > 0.0;
-      const LocalVec u = relativeVelocity(p, c, frictional);
+      SolverBody<Dim>& A = bodies[c.a];
+      SolverBody<Dim>& B = bodies[c.b];
+      const LocalVec u = relativeVelocity(A, B, c, frictional);
       // velocity this contact would see without its own impulse
       LocalVec uFree = u;
       uFree[0] -= c.wn * c.impulse[0];
@@ -123,7 +146,7 @@ template<int Dim> SolveReport solveNlgs(ContactProblem<Dim>& p, const SolverSett
       if (omega != 1.0) local = omega * local + (1.0 - omega) * c.impulse;
       const LocalVec dP = local - c.impulse;
       statusChanged = statusChanged || ((local[0] > 0.0) != (c.impulse[0] > 0.0));
-      applyImpulse(p, c, dP, frictional);
+      applyImpulse(A, B, c, dP, frictional);
       c.impulse = local;
 
       double change = c.wn * dP[0] * dP[0], size = c.wn * local[0] * local[0];
@@ -142,6 +165,7 @@ template<int Dim> SolveReport solveNlgs(ContactProblem<Dim>& p, const SolverSett
     }
   }
   for (const auto& c : p.contacts) report.activeContacts += c.impulse[0] > 0.0;
+  copyBack();
   return report;
 }
 

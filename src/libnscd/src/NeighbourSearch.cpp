@@ -294,13 +294,20 @@ void makePointSet(const Eigen::Matrix<double, Dim, 1>* x, int n, const PeriodicB
     for (int i = 0; i < n; ++i) {
         std::array<double, Dim> w;  // copy: ps.xyz grows below
         for (int k = 0; k < Dim; ++k) w[k] = ps.xyz[static_cast<std::size_t>(i) * Dim + k];
+        double count = 1.0;
         for (int k = 0; k < Dim; ++k) {
             if (!box.periodic[k]) {
                 smin[k] = smax[k] = 0;
                 continue;
             }
-            smin[k] = static_cast<int>(std::ceil((box.lo[k] - margin - w[k]) / L[k]));
-            smax[k] = static_cast<int>(std::floor((box.hi[k] + margin - w[k]) / L[k]));
+            const double fmin = std::ceil((box.lo[k] - margin - w[k]) / L[k]);
+            const double fmax = std::floor((box.hi[k] + margin - w[k]) / L[k]);
+            count *= std::max(1.0, fmax - fmin + 1.0);
+            if (!(count < static_cast<double>(limit)))
+                throw std::invalid_argument(
+                    "nscd::NeighbourSearch: periodic period far too small for the grain size + alert + skin");
+            smin[k] = static_cast<int>(fmin);
+            smax[k] = static_cast<int>(fmax);
             smin[k] = std::min(smin[k], 0);
             smax[k] = std::max(smax[k], 0);
         }
@@ -564,7 +571,13 @@ bool NeighbourSearch<Dim>::update(const Vec* positions, const double* radii, int
             }
     }
     if (!rebuild) return false;
-    m.build(positions, radii, n, alert);
+    try {
+        m.build(positions, radii, n, alert);
+    } catch (...) {
+        m.built = false;  // never serve a stale or partial set
+        m.pairs.clear();
+        throw;
+    }
     m.x0.assign(positions, positions + n);
     m.r0.assign(radii, radii + n);
     m.n = n;

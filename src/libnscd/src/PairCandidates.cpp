@@ -4,7 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
-#if __has_include("nscd/NeighbourSearch.hpp")
+// Define NSCD_BRUTE_FORCE_SEARCH to force the stand-in (e.g. to test it).
+#if __has_include("nscd/NeighbourSearch.hpp") && !defined(NSCD_BRUTE_FORCE_SEARCH)
 #include "nscd/NeighbourSearch.hpp"
 #define NSCD_HAVE_NEIGHBOUR_SEARCH 1
 #else

@@ -714,6 +714,29 @@ TEST(NeighbourSearchDegenerate, DuplicatesAndHiddenPoints) {
     // zero radii
     std::vector<double> r0(y.size(), 0.0);
     degenerateSet<2>(y, r0, PeriodicBox<2>{}, "zero radii");
+    // hidden points in lower-dimensional triangulations: duplicates on a plane / a line in 3D,
+    // on a line in 2D, and two identical grains only (dimension 0)
+    std::vector<Vec<3>> plane, line;
+    std::vector<Vec<2>> line2;
+    std::vector<double> rp;
+    for (int i = 0; i < 80; ++i) {
+        const double a = 5.0 * U(rng), b = 5.0 * U(rng);
+        const double rr = 0.1 + 0.1 * U(rng);
+        for (int c = 0; c < (i % 3 == 0 ? 3 : 1); ++c) {
+            plane.push_back(Vec<3>(a, b, 0.0));
+            line.push_back(Vec<3>(a, 2.0 * a, -a));
+            line2.push_back(Vec<2>(a, -0.5 * a));
+            rp.push_back(c == 2 ? 0.5 * rr : rr);
+        }
+    }
+    EXPECT_GT(degenerateSet<3>(plane, rp, PeriodicBox<3>{}, "coplanar 3D with duplicates"), 0);
+    EXPECT_GT(degenerateSet<3>(line, rp, PeriodicBox<3>{}, "collinear 3D with duplicates"), 0);
+    EXPECT_GT(degenerateSet<2>(line2, rp, PeriodicBox<2>{}, "collinear 2D with duplicates"), 0);
+    std::vector<Vec<3>> two(2, Vec<3>(0.1, 0.2, 0.3));
+    std::vector<double> r2{0.2, 0.2};
+    EXPECT_GT(degenerateSet<3>(two, r2, PeriodicBox<3>{}, "two identical grains"), 0);
+    std::vector<Vec<2>> two2(2, Vec<2>(0.1, 0.2));
+    EXPECT_GT(degenerateSet<2>(two2, r2, PeriodicBox<2>{}, "two identical grains 2D"), 0);
 }
 
 // ------------------------------------------------------------------------------------
@@ -815,6 +838,16 @@ TEST(NeighbourSearchArguments, Invalid) {
     bad.hi[0] = 1.0;
     EXPECT_THROW(ns.setPeriodicBox(bad), std::invalid_argument);
     EXPECT_TRUE(ns.update(x.data(), r.data(), 2, 0.0));  // still usable
+    ASSERT_EQ(ns.candidates().size(), 1u);
+    // a period absurdly small for the cutoff: refused, and no stale set is served afterwards
+    PeriodicBox<2> tiny;
+    tiny.periodic = {true, true};
+    tiny.hi = {1e-3, 1e-3};
+    ns.setPeriodicBox(tiny);
+    EXPECT_THROW(ns.update(x.data(), r.data(), 2, 0.0), std::invalid_argument);
+    EXPECT_TRUE(ns.candidates().empty());
+    ns.setPeriodicBox(PeriodicBox<2>{});
+    EXPECT_TRUE(ns.update(x.data(), r.data(), 2, 0.0));
     ASSERT_EQ(ns.candidates().size(), 1u);
     EXPECT_EQ(ns.candidates()[0].i, 0);
     EXPECT_EQ(ns.candidates()[0].j, 1);

@@ -123,6 +123,46 @@ TEST(WallMeshes, SegmentChainRollsLikeLine) {
   EXPECT_NEAR(chain.angularVelocity(b), line.angularVelocity(a), 1e-9);
 }
 
+// The normal-cone filter must keep real edge and vertex contacts: a grain
+// dropped just beyond the border of a mesh hits the border and is pushed outwards.
+TEST(WallMeshes, BorderEdgeAndVertexAct) {
+  const double r = 0.01;
+  {
+    nscd::System<3> sys;
+    const int mat = sys.addMaterial(2500.0);
+    sys.setContactLaw(mat, mat, 0.0, 0.0);
+    sys.addWallMesh({{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}}, {{0, 1, 2}, {0, 2, 3}}, mat);
+    int edgeGrain, vertexGrain;
+    setUpGrain<3>(sys, mat, {1.0 + 0.5 * r, 0.0, 0.05}, r, Eigen::Vector3d::Zero(), edgeGrain);
+    setUpGrain<3>(sys, mat, {1.0 + 0.5 * r, 1.0 + 0.5 * r, 0.05}, r, Eigen::Vector3d::Zero(), vertexGrain);
+    bool touchedEdge = false, touchedVertex = false;
+    for (int s = 0; s < 1500; ++s) {
+      sys.step(1e-4);
+      for (const auto& c : sys.contacts()) {
+        if (c.impulse[0] <= 0.0) continue;
+        touchedEdge = touchedEdge || c.grain == edgeGrain;
+        touchedVertex = touchedVertex || c.grain == vertexGrain;
+      }
+    }
+    EXPECT_TRUE(touchedEdge);
+    EXPECT_TRUE(touchedVertex);
+    EXPECT_GT(sys.velocity(edgeGrain).x(), 0.1);  // deflected outwards by the tilted edge normal
+    EXPECT_NEAR(sys.velocity(edgeGrain).y(), 0.0, 1e-12);
+    EXPECT_GT(sys.velocity(vertexGrain).x(), 0.05);
+    EXPECT_GT(sys.velocity(vertexGrain).y(), 0.05);
+  }
+  {
+    nscd::System<2> sys;
+    const int mat = sys.addMaterial(2500.0);
+    sys.setContactLaw(mat, mat, 0.0, 0.0);
+    sys.addWallMesh({{-1, 0}, {0, 0}, {1, 0}}, {{0, 1}, {1, 2}}, mat);
+    int id;
+    setUpGrain<2>(sys, mat, {1.0 + 0.5 * r, 0.05}, r, Eigen::Vector2d::Zero(), id);
+    for (int s = 0; s < 1500; ++s) sys.step(1e-4);
+    EXPECT_GT(sys.velocity(id).x(), 0.1);
+  }
+}
+
 TEST(WallMeshes, MovingWallPushesGrain) {
   // a plane moving up at 0.1 m/s lifts a resting frictionless grain with it (e = 0)
   nscd::System<3> sys;

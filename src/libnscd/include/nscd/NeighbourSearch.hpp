@@ -3,8 +3,12 @@
 // nscd::NeighbourSearch -- candidate contact pairs for the NSCD grain engine.
 //
 // Candidate pairs come from a CGAL regular (weighted Delaunay) triangulation of the
-// grain centres, completed by a cheap cell-list pass for the cases the triangulation
-// cannot guarantee (see NeighbourSearch.cpp for the completeness argument).  The set is
+// grain centres (weight (r + (alert + skin)/2)^2, periodic image copies near periodic
+// faces).  Its edges alone are not complete (a pair within the threshold need not be an
+// edge; hidden or displaced weighted points have no usable edges), so the set is
+// completed by a bounded breadth-first walk on the filtered edges from each grain's
+// power-cell "anchor", which is provably complete (argument in NeighbourSearch.cpp) and
+// costs well under the triangulation build.  The set is
 // built with threshold (alert + skin) and cached; it is rebuilt only when some grain has
 // moved more than skin/2 since the last build (Verlet list), or when n, the radii, the
 // alert distance or the periodic box changed.  CGAL is hidden behind a pimpl.
@@ -20,17 +24,24 @@
 namespace nscd {
 
 // A candidate pair (i, j).  The position of j used is x_j + image * L (componentwise,
-// L = hi - lo of the periodic box; image is zero along non-periodic axes).  When image is
-// zero, i < j.  When image is non-zero, i <= j may be i == j (a grain touching its own
-// image in a small box) and each unordered pair-with-image appears once: the pair
-// (j, i, -image) is never listed together with (i, j, image).
+// L = hi - lo of the periodic box; image is zero along non-periodic axes), with x_j the
+// position exactly as passed to update() (not wrapped).  Always i <= j:
+//  - image zero: i < j;
+//  - image non-zero: i < j, or i == j (a grain near its own periodic image, which needs a
+//    period below 2 r + alert + skin) with image lexicographically positive.
+// Each contact appears once: (j, i, -image) is never listed together with (i, j, image).
+// In a period shorter than about 2 (2 rmax + alert + skin) the same (i, j) may appear with
+// several different images; each is a separate contact.
 template<int Dim>
 struct CandidatePair {
     int i, j;
     std::array<int, Dim> image;
 };
 
-// Periodicity along any subset of axes; lo/hi are only used on periodic axes.
+// Periodicity along any subset of axes; lo/hi are only used on periodic axes.  Any period
+// length is supported (image copies are generated as far as needed), but the cost grows
+// like (cutoff / period)^(number of periodic axes) when the period is shorter than
+// 3 (rmax + (alert + skin)/2); update() throws if the copies would exceed ~64 n + 2e5 points.
 template<int Dim>
 struct PeriodicBox {
     std::array<bool, Dim> periodic{};
