@@ -14,11 +14,29 @@
 
 namespace nscd::detail {
 
+namespace {
+
+// Alert distance the candidate list is built for, given the one requested by
+// this step and the one in use (negative: none yet). A change means a rebuild, so
+// there is hysteresis both ways: growth takes 50 % headroom (an accelerating fall
+// would otherwise rebuild every step), and the alert shrinks back only once the
+// request has dropped below a quarter of the alert in use. Why shrink at all: the
+// request is 2 h v_max, set by the fastest grain of an impact, and a list kept at
+// that width after the grains have come to rest holds several times the pairs
+// that can touch, all of them traversed at every step.
+double alertToUse(double requested, double inUse) {
+  if (inUse < 0.0 || requested > inUse) return std::max(requested, 1.5 * inUse);
+  if (requested < 0.25 * inUse) return 1.5 * requested;
+  return inUse;
+}
+
+}  // namespace
+
 #if NSCD_HAVE_NEIGHBOUR_SEARCH
 
-// Adapter over the CGAL search. It is recreated whenever the requested alert
-// distance grows, so the superset guarantee never depends on how the search
-// treats a changed alert between rebuilds.
+// Adapter over the CGAL search. It is recreated whenever the alert distance in
+// use changes (alertToUse), so the superset guarantee never depends on how the
+// search treats a changed alert between rebuilds.
 template<int Dim> struct PairCandidates<Dim>::Impl {
   double skin;
   PeriodicBox<Dim> box;
@@ -43,8 +61,9 @@ void PairCandidates<Dim>::setPeriodic(const std::array<bool, Dim>& periodic, con
 }
 
 template<int Dim> bool PairCandidates<Dim>::update(const Vec* x, const double* r, int n, double alert) {
-  if (!impl_->search || alert > impl_->alertInUse) {
-    impl_->alertInUse = std::max(alert, 1.5 * impl_->alertInUse);  // hysteresis: avoid a rebuild per step
+  const double wanted = alertToUse(alert, impl_->alertInUse);
+  if (!impl_->search || wanted != impl_->alertInUse) {
+    impl_->alertInUse = wanted;
     impl_->search = std::make_unique<NeighbourSearch<Dim>>(impl_->skin);
     impl_->search->setPeriodicBox(impl_->box);
   }
@@ -61,7 +80,8 @@ template<int Dim> bool PairCandidates<Dim>::update(const Vec* x, const double* r
 #else
 
 // Brute-force Verlet list: all pairs within alert + skin (nearest periodic
-// image), rebuilt when a grain has moved more than skin / 2 or the alert grew.
+// image), rebuilt when a grain has moved more than skin / 2 or the alert in use
+// changes (alertToUse).
 // O(n^2) per rebuild: a stand-in until the CGAL search is in the build.
 template<int Dim> struct PairCandidates<Dim>::Impl {
   double skin;
@@ -87,12 +107,13 @@ void PairCandidates<Dim>::setPeriodic(const std::array<bool, Dim>& periodic, con
 
 template<int Dim> bool PairCandidates<Dim>::update(const Vec* x, const double* r, int n, double alert) {
   Impl& m = *impl_;
-  bool rebuild = static_cast<int>(m.reference.size()) != n || alert > m.alertInUse;
+  const double wanted = alertToUse(alert, m.alertInUse);
+  bool rebuild = static_cast<int>(m.reference.size()) != n || wanted != m.alertInUse;
   const double limit2 = 0.25 * m.skin * m.skin;
   for (int k = 0; k < n && !rebuild; ++k) rebuild = (x[k] - m.reference[k]).squaredNorm() > limit2;
   if (!rebuild) return false;
 
-  m.alertInUse = std::max(alert, m.alertInUse);
+  m.alertInUse = wanted;
   m.reference.assign(x, x + n);
   pairs_.clear();
   const Vec period = m.hi - m.lo;
