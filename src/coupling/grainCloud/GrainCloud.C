@@ -283,10 +283,27 @@ void Foam::GrainCloud<Dim>::addWalls()
     (
         dict_.subOrEmptyDict("patchMaterials")
     );
+    const wordList sieves
+    (
+        dict_.getOrDefault<wordList>("sievePatches", wordList())
+    );
+    for (const word& name : sieves)
+    {
+        const label patchi = patches.findPatchID(name);
+        if (patchi < 0 || patches[patchi].type() != polyPatch::typeName)
+        {
+            FatalIOErrorInFunction(dict_)
+                << "Entry 'sievePatches': " << name << " is "
+                << (patchi < 0 ? "not a patch of the mesh" : "not of type patch")
+                << "; expected patches of type patch (inlets, outlets) of "
+                << patches.names() << exit(FatalIOError);
+        }
+    }
 
     for (const polyPatch& patch : patches)
     {
-        if (!isA<wallPolyPatch>(patch) || patch.empty())
+        const bool isSieve = sieves.found(patch.name());
+        if (!(isA<wallPolyPatch>(patch) || isSieve) || patch.empty())
         {
             continue;
         }
@@ -587,6 +604,8 @@ void Foam::GrainCloud<Dim>::readGrains()
     velocities_.setSize(n);
     cells_.setSize(n);
     masses_.setSize(n);
+    dragVelocities_.setSize(n);
+    held_.setSize(n, false);
     inertias_.setSize(n);
     fluidForce_.setSize(n, Zero);
 
@@ -651,6 +670,7 @@ void Foam::GrainCloud<Dim>::readGrains()
         inertias_[id] =
             nscd::grainInertia<Dim>(sys.mass(id), radii_[id])*depthFactor;
         velocities_[id] = U[id];
+        dragVelocities_[id] = U[id];
         cells_[id] = celli;
         ++id;
     }
@@ -818,7 +838,7 @@ void Foam::GrainCloud<Dim>::syncFromEngine()
         cells_[id] = celli;
         fluidForce_[id] =
             engine_->force[id]
-          + engine_->beta[id]*(engine_->Ufluid[id] - velocities_[id]);
+          + engine_->beta[id]*(engine_->Ufluid[id] - dragVelocities_[id]);
     }
 }
 
@@ -947,6 +967,8 @@ void Foam::GrainCloud<Dim>::evolve(const scalar deltaT)
 
     report_ = grainStepReport();
     report_.subSteps = nSub;
+    dragVelocities_ = Zero;
+    held_ = false;
     for (label sub = 0; sub < nSub; ++sub)
     {
         nscd::StepReport r;
@@ -974,6 +996,19 @@ void Foam::GrainCloud<Dim>::evolve(const scalar deltaT)
         report_.timeDetection += r.timeDetection;
         report_.timeContact += r.timeAssembly + r.timeSolve;
         report_.timeUpdate += r.timeUpdate;
+
+        const nscd::Grains<Dim>& grains = sys.grains();
+        const std::vector<int>& ids = sys.stableIds();
+        for (label k = 0; k < grains.size(); ++k)
+        {
+            dragVelocities_[ids[k]] +=
+                fromEngine<Dim>(grains.velocity[k], 0)/scalar(nSub);
+        }
+        const std::vector<char> held = sys.supportedGrains();
+        forAll(held_, id)
+        {
+            held_[id] = held_[id] || held[id];
+        }
     }
 
     syncFromEngine();

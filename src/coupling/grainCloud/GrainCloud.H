@@ -24,6 +24,9 @@ Description
         );
         wallMaterial    wall;       // every wall patch ...
         patchMaterials  { lid steel; }  // ... unless named here (optional)
+        sievePatches    (inlet);    // optional: non-wall patches that stop
+                                    // grains but let the fluid through (a
+                                    // distributor plate, a screen)
         contactSolver
         {
             tolerance       1e-4;   // NLGS residual (libnscd SolverSettings)
@@ -39,8 +42,9 @@ Description
         maxGrainDisplacement 0.1;   // per grain sub-step, in smallest radii
         maxSubSteps     100;
 
-    Contact geometry from the mesh: every wall patch becomes a wall mesh
-    (triangles in 3D, the in-plane edges of its faces as segments in 2D);
+    Contact geometry from the mesh: every wall patch and every sieve patch
+    becomes a wall mesh (triangles in 3D, the in-plane edges of its faces as
+    segments in 2D);
     every translational cyclic patch pair along a coordinate axis makes the
     grains periodic along that axis; empty patches normal to z define the 2D
     plane. Other patches are not seen by the grains: a grain whose centre
@@ -113,8 +117,7 @@ class GrainCloud
 
     //- Last fluid force on each grain [N], for output
     List<vector> fluidForce_;
-    //- Per grain mesh-side mass and inertia (2D: times the depth)
-    scalarField masses_;
+    //- Per grain mesh-side inertia (2D: times the depth)
     scalarField inertias_;
 
     meshSearch search_;

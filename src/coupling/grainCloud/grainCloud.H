@@ -11,8 +11,9 @@ Description
     (spheres), which own a libnscd system. This is the narrow data interface
     between OpenFOAM and the grain engine: per grain (indexed by its id, the
     order of the grain files) centres, radii, volumes, velocities and
-    containing cells go out; fluid forces, implicit drag coefficients and the
-    fluid velocity seen by each grain come in.
+    containing cells go out, and of the last step the velocity the drag
+    acted on and whether contacts held the grain; fluid forces, implicit drag
+    coefficients and the fluid velocity seen by each grain come in.
 
     The cloud is registered on the mesh under its name (default "grains") so
     that function objects find it with mesh.lookupObject<grainCloud>(name).
@@ -95,7 +96,17 @@ protected:
         scalarField radii_;
         scalarField volumes_;
         List<vector> velocities_;
+        scalarField masses_;
         labelList cells_;
+
+        //- Of the last evolve: the mean over its sub-steps of each grain's
+        //  end-of-sub-step velocity, which is what the implicit drag acted
+        //  on (the step's drag impulse is deltaT beta (Ufluid - it))
+        List<vector> dragVelocities_;
+
+        //- Of the last evolve: whether pressed contacts linked the grain to
+        //  a wall or a fixed grain in any sub-step
+        boolList held_;
 
     grainStepReport report_;
 
@@ -126,6 +137,10 @@ public:
         //- Grain volumes on the mesh [m^3]
         const scalarField& volumes() const { return volumes_; }
         const List<vector>& velocities() const { return velocities_; }
+        //- Grain masses on the mesh [kg]
+        const scalarField& masses() const { return masses_; }
+        const List<vector>& dragVelocities() const { return dragVelocities_; }
+        const boolList& held() const { return held_; }
         //- Cell containing each centre
         const labelList& cells() const { return cells_; }
 

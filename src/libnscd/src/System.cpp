@@ -544,6 +544,29 @@ template<int Dim> StepReport System<Dim>::step(double h) {
   return report;
 }
 
+template<int Dim> std::vector<char> System<Dim>::supportedGrains() const {
+  const int n = grains_.size();
+  const std::vector<int>& ids = problemStableIds_.empty() ? grains_.stableId : problemStableIds_;
+  // union-find over the grains plus one node (n) for all walls and fixed grains
+  std::vector<int> parent(n + 1);
+  for (int k = 0; k <= n; ++k) parent[k] = grains_.fixed.size() > std::size_t(k) && grains_.fixed[k] ? n : k;
+  auto root = [&](int k) {
+    while (parent[k] != k) k = parent[k] = parent[parent[k]];
+    return k;
+  };
+  for (const auto& c : problem_.contacts) {
+    if (!(c.impulse[0] > 0.0)) continue;
+    const int ra = root(c.a), rb = root(c.b >= n ? n : c.b);
+    if (ra == rb) continue;
+    // the ground stays the root of its cluster
+    if (ra == n) parent[rb] = n;
+    else parent[ra] = rb;
+  }
+  std::vector<char> supported(n, 0);
+  for (int k = 0; k < n; ++k) supported[ids[k]] = root(k) == n;
+  return supported;
+}
+
 template<int Dim> std::vector<ContactInfo<Dim>> System<Dim>::contacts() const {
   std::vector<ContactInfo<Dim>> out;
   const int n = grains_.size();

@@ -8,6 +8,8 @@
 #include "fvc.H"
 #include "uniformDimensionedFields.H"
 
+#include <cmath>
+
 namespace Foam
 {
 namespace solidPhases
@@ -203,14 +205,32 @@ void Foam::solidPhases::grains::project()
         return;
     }
 
-    const List<scalar>& beta = betaLast_;
-    scalarField dragDensity;
-    projection_->spread(beta, dragDensity);
+    // The drag as the fluid sees it, linearised about the step just taken
+    // (see Description): b_i and u*_i with b_i (u*_i - U_i) = -D_i
+    const scalar dt = mesh_.time().deltaTValue();
+    const label nSub = max(cloud.report().subSteps, label(1));
+    const bool stepTaken = UgrainLast_.size() == nGrains;
+    betaFluid_.setSize(nGrains);
     List<vector> dragMomentum(nGrains);
     forAll(dragMomentum, i)
     {
-        dragMomentum[i] = beta[i]*cloud.velocities()[i];
+        const scalar beta = betaLast_[i];
+        const vector& ubar = cloud.dragVelocities()[i];
+        scalar b = beta;
+        if (stepTaken && !cloud.held()[i] && beta > 0)
+        {
+            // m (1 - a^n)/dt without cancellation for small beta h/m
+            const scalar m = cloud.masses()[i];
+            b = -m*std::expm1(-nSub*std::log1p(beta*dt/(nSub*m)))/dt;
+        }
+        betaFluid_[i] = b;
+        dragMomentum[i] =
+            stepTaken
+          ? b*UgrainLast_[i] - beta*(UgrainLast_[i] - ubar)
+          : b*ubar;
     }
+    scalarField dragDensity;
+    projection_->spread(betaFluid_, dragDensity);
     vectorField dragFlux;
     projection_->spread(dragMomentum, dragFlux);
 
@@ -301,8 +321,8 @@ void Foam::solidPhases::grains::correct
     if (!dry_)
     {
         // Newton's third law for the drag: the grains' drag, with the fluid
-        // velocity they were given, against the fluid's drag with the same
-        // fluid velocity. Equal to round-off when the projection weights did
+        // velocity they were given, against the fluid's (linearised) drag
+        // with the same fluid velocity. Equal to round-off when the projection weights did
         // not change in the step (grains at rest); otherwise the difference
         // measures how far the staggered step is from its fixed point.
         // Relative to the sum of the drags' magnitudes, which does not
@@ -312,7 +332,7 @@ void Foam::solidPhases::grains::correct
         forAll(betaLast_, i)
         {
             const vector drag =
-                betaLast_[i]*(UgrainLast_[i] - cloud.velocities()[i]);
+                betaLast_[i]*(UgrainLast_[i] - cloud.dragVelocities()[i]);
             onGrains += drag;
             scale += mag(drag);
         }

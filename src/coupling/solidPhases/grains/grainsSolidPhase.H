@@ -38,10 +38,30 @@ Description
       3. the grains advance from the stored state with these forces, the drag
          beta_i (U_i - u_i) implicit in the grain step;
       4. projection of the new grain state: alpha = 1 - spread(V), Us (volume
-         weighted), Kd = spread(beta)/rho and UsDrag = spread(beta u)/spread(beta),
-         so that the fluid feels rho Kd (UsDrag - U) per unit volume, exactly
-         minus the sum of the grains' drags when both see the same U (Newton's
-         third law, since gather is the adjoint of spread).
+         weighted), and the drag as the fluid is to see it, linearised about
+         the step just taken (below): Kd = spread(b)/rho and
+         UsDrag = spread(b u*)/spread(b), so that the fluid feels
+         rho Kd (UsDrag - U) per unit volume. With U = U_i this is exactly
+         minus the sum of the grains' drags (Newton's third law, since gather
+         is the adjoint of spread), so at the outer loop's fixed point the
+         exchange is conservative whatever the linearisation.
+
+    Linearised drag. The drag on grain i over the step is
+    D_i = beta_i (U_i - ubar_i), ubar_i the velocity it acted on (the mean of
+    the sub-steps' end velocities). How D_i changes with the fluid velocity is
+    what the fluid's implicit coefficient must be, or the outer loop cannot
+    converge when the step is long against a grain's response time
+    m/beta (a glass bead in glycerin: 1e4 times shorter than the step):
+    - a free grain follows the fluid, and with its contact impulses fixed
+      dD_i/dU = b_i = m (1 - a^n)/dt, a = m/(m + beta h), n sub-steps of
+      h = dt/n (one sub-step: beta m/(m + dt beta)); giving the fluid full
+      beta against the grain's end velocity instead lets one outer corrector
+      move a settling cloud by one grain's slip only;
+    - a grain held by contacts against a wall or a fixed grain (a bed) does
+      not follow the fluid: b_i = beta_i. Giving it the free b_i would make
+      its drag on the fluid explicit with a coefficient dt beta/m too large,
+      and the outer loop would diverge.
+    u*_i = U_i - D_i/b_i, so that b_i (u*_i - U_i) = -D_i.
 
     Every step the solid volume on the mesh is compared with the sum of grain
     volumes, and clipping of alpha at alphaMin is counted (cells, smallest raw
@@ -96,6 +116,10 @@ private:
 
     //- Implicit drag coefficient of each grain in the current step [N s/m]
     List<scalar> betaLast_;
+
+    //- The fluid's linearised drag coefficient b_i of each grain [N s/m]
+    //  (see Description)
+    List<scalar> betaFluid_;
 
     //- The fluid velocity given to each grain in the current step
     List<vector> UgrainLast_;

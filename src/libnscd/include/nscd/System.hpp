@@ -156,6 +156,12 @@ template<int Dim> class System {
   const std::vector<int>& stableIds() const { return grains_.stableId; }  // index -> id
   const Grains<Dim>& grains() const { return grains_; }   // current (spatial) order
   std::vector<ContactInfo<Dim>> contacts() const;         // contacts of the last step
+  // Per stable id: whether the grain was held, in the last step, by a wall or a
+  // fixed grain through a chain of contacts carrying a normal impulse (its
+  // cluster of pressed contacts reaches a wall or a fixed grain; fixed grains
+  // count as held). A coupled fluid linearises the drag of held and of free
+  // grains differently.
+  std::vector<char> supportedGrains() const;
 
   // ---- PIMPLE outer loop
   State saveState() const;

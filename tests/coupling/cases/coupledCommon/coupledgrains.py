@@ -134,7 +134,8 @@ _LINE = re.compile(r"^grains (\d+), contacts (\d+) \((\d+) active\).*$", re.M)
 
 def grain_lines(log_path):
     """Per-step log lines as dicts: count, contacts, active, residual, interpenetration, minAlpha,
-    clipped, volumeError, dragImbalance (None in dry mode), converged, line."""
+    clipped, clippedVolume (solid volume over the alphaMin limit, m^3), volumeError, dragImbalance
+    (None in dry mode), converged, line."""
     out = []
     for m in _LINE.finditer(open(log_path).read()):
         line = m.group(0)
@@ -152,6 +153,7 @@ def grain_lines(log_path):
             "interpenetration": grab(r"max interpenetration (%s)" % NUMBER),
             "minAlpha": grab(r"min alpha (%s)" % NUMBER),
             "clipped": int(grab(r"clipped (\d+) cells")),
+            "clippedVolume": grab(r"clipped \d+ cells \(raw min (?:%s), (%s) m\^3\)" % (NUMBER, NUMBER)) or 0.0,
             "volumeError": grab(r"solid volume error (%s)" % NUMBER),
             "dragImbalance": grab(r"drag imbalance (%s)" % NUMBER),
             "line": line,
