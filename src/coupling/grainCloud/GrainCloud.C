@@ -271,7 +271,7 @@ void Foam::GrainCloud<Dim>::readSettings()
             << exit(FatalError);
     }
     sys.setGravity(toEngine<Dim>(g.value()));
-    gravityMag_ = mag(g.value());
+    gravity_ = g.value();
 }
 
 
@@ -857,7 +857,7 @@ Foam::GrainCloud<Dim>::GrainCloud(const fvMesh& mesh, const dictionary& dict)
     maxSubSteps_(1),
     referenceDiameter_(0),
     smallestRadius_(0),
-    gravityMag_(0),
+    gravity_(Zero),
     search_(mesh, polyMesh::FACE_PLANES)
 {
     startTime_ = mesh.time().timeName();
@@ -952,15 +952,25 @@ void Foam::GrainCloud<Dim>::evolve(const scalar deltaT)
     }
 
     // Sub-steps: no grain moves more than maxGrainDisplacement smallest
-    // radii per sub-step (estimate from the start-of-step velocities and
-    // free fall)
-    scalar vMax = 0;
-    for (const auto& v : sys.grains().velocity)
+    // radii per sub-step. A grain's travel is estimated from its start
+    // velocity and its velocity at the end of the step without contacts
+    // (gravity, fluid force and the implicit drag over deltaT): a grain
+    // that follows the fluid travels with the fluid, not in free fall.
+    scalar travel = 0;
+    forAll(masses_, id)
     {
-        vMax = std::max(vMax, v.norm());
+        const vector v0 = fromEngine<Dim>(sys.velocity(id), 0);
+        const scalar m = masses_[id];
+        const scalar beta = engine_->beta[id];
+        const vector vEnd =
+            (
+                m*v0
+              + deltaT
+               *(engine_->force[id] + m*gravity_ + beta*engine_->Ufluid[id])
+            )/(m + deltaT*beta);
+        travel = std::max(travel, 0.5*deltaT*(mag(v0) + mag(vEnd)));
     }
     const scalar allowed = maxGrainDisplacement_*smallestRadius_;
-    const scalar travel = vMax*deltaT + 0.5*gravityMag_*sqr(deltaT);
     label nSub = allowed > 0 ? label(std::ceil(travel/allowed)) : 1;
     nSub = std::min(std::max(nSub, label(1)), maxSubSteps_);
     const scalar h = deltaT/nSub;

@@ -113,7 +113,7 @@ class GrainCloud
     label maxSubSteps_;
     scalar referenceDiameter_;
     scalar smallestRadius_;
-    scalar gravityMag_;
+    vector gravity_;
 
     //- Last fluid force on each grain [N], for output
     List<vector> fluidForce_;

@@ -27,6 +27,29 @@ constexpr Foam::label maxGrains = 100000000;
 } // End anonymous namespace
 
 
+// * * * * * * * * * * * * * * * grainPeriodicity * * * * * * * * * * * * * * //
+
+Foam::point Foam::grainPeriodicity::wrap(const point& c) const
+{
+    point x = c;
+    for (direction d = 0; d < 3; ++d)
+    {
+        if (!periodic[d] || (x[d] >= lo[d] && x[d] < hi[d]))
+        {
+            continue;
+        }
+        const scalar L = length(d);
+        x[d] -= L*std::floor((x[d] - lo[d])/L);
+        // Round-off can leave x at hi: that is lo
+        if (x[d] >= hi[d] || x[d] < lo[d])
+        {
+            x[d] = lo[d];
+        }
+    }
+    return x;
+}
+
+
 // * * * * * * * * * * * * * * * * grainGrid * * * * * * * * * * * * * * * * //
 
 Foam::grainGrid::grainGrid
@@ -34,17 +57,34 @@ Foam::grainGrid::grainGrid
     const boundBox& bounds,
     const scalar maxDiameter,
     const label nExpected,
-    const bool twoD
+    const bool twoD,
+    const grainPeriodicity& periodicity
 )
 :
     twoD_(twoD),
+    periodicity_(periodicity),
+    maxDiameter_(maxDiameter),
     origin_(bounds.min()),
     cellSize_(maxDiameter)
 {
+    // The grid holds the periodic images within a diameter of the period
+    boundBox gridBounds(bounds);
+    for (direction d = 0; d < 3; ++d)
+    {
+        if (periodicity_.periodic[d])
+        {
+            point lo = gridBounds.min(), hi = gridBounds.max();
+            lo[d] = min(lo[d], periodicity_.lo[d] - maxDiameter_);
+            hi[d] = max(hi[d], periodicity_.hi[d] + maxDiameter_);
+            gridBounds = boundBox(lo, hi);
+        }
+    }
+    origin_ = gridBounds.min();
+
     // Coarser cells when the regions are sparse in their bounding box, so
     // that the grid's memory stays of the order of the grains'
     const double maxCells = std::max(double(1 << 20), 8.0*nExpected);
-    const vector span = bounds.span();
+    const vector span = gridBounds.span();
     for (;;)
     {
         double nCells = 1;
@@ -278,13 +318,37 @@ bool Foam::grainGrid::coversAll
 
 void Foam::grainGrid::insert(const point& c, const scalar r)
 {
-    label ijk[3];
-    const label cell = cellIndex(c, ijk);
-    const label g = size();
-    centres_.push_back(c);
-    radii_.push_back(r);
-    next_.push_back(head_[cell]);
-    head_[cell] = g;
+    // The grain, and its images (shifts by -1, 0, +1 periods along each
+    // periodic axis) whose centres are within the largest diameter of the
+    // period: no other image can touch a grain centred in the period
+    for (label shift = 0; shift < 27; ++shift)
+    {
+        const label m[3] = {shift % 3 - 1, (shift/3) % 3 - 1, shift/9 - 1};
+        point x = c;
+        bool keep = true;
+        for (direction d = 0; d < 3 && keep; ++d)
+        {
+            if (m[d] == 0) continue;
+            if (!periodicity_.periodic[d])
+            {
+                keep = false;
+                break;
+            }
+            x[d] += m[d]*periodicity_.length(d);
+            keep =
+                x[d] >= periodicity_.lo[d] - maxDiameter_
+             && x[d] <= periodicity_.hi[d] + maxDiameter_;
+        }
+        if (!keep) continue;
+
+        label ijk[3];
+        const label cell = cellIndex(x, ijk);
+        const label g = size();
+        centres_.push_back(x);
+        radii_.push_back(r);
+        next_.push_back(head_[cell]);
+        head_[cell] = g;
+    }
 }
 
 
@@ -382,12 +446,15 @@ Foam::grainRegion::grainRegion
     const dictionary& dict,
     const bool twoD,
     const boundBox& meshBounds,
-    const wordList& materials
+    const wordList& materials,
+    const grainPeriodicity& periodicity
 )
 :
     dict_(dict),
     twoD_(twoD),
     zMid_(0.5*(meshBounds.min().z() + meshBounds.max().z())),
+    periodicity_(periodicity),
+    spans_(false),
     centre_(Zero),
     radius_(0),
     min_(Zero),
@@ -463,6 +530,26 @@ Foam::grainRegion::grainRegion
                     << "    (the solid fraction is relative to the region, "
                     << "which must lie inside the mesh)"
                     << exit(FatalIOError);
+            }
+        }
+
+        // A box spanning the period along a periodic axis is periodic: its
+        // extent is exactly the period
+        if (shape_ == shapeType::box)
+        {
+            for (direction d = 0; d < nDir; ++d)
+            {
+                if
+                (
+                    periodicity_.periodic[d]
+                 && mag(min_[d] - periodicity_.lo[d]) <= tol
+                 && mag(max_[d] - periodicity_.hi[d]) <= tol
+                )
+                {
+                    spans_[d] = true;
+                    min_[d] = periodicity_.lo[d];
+                    max_[d] = periodicity_.hi[d];
+                }
             }
         }
     }
@@ -655,7 +742,11 @@ bool Foam::grainRegion::contains(const point& c, const scalar r) const
     const label nDir = twoD_ ? 2 : 3;
     for (direction d = 0; d < nDir; ++d)
     {
-        if (c[d] - r < min_[d] - tol || c[d] + r > max_[d] + tol)
+        if (spans_[d])
+        {
+            if (c[d] < min_[d] || c[d] >= max_[d]) return false;
+        }
+        else if (c[d] - r < min_[d] - tol || c[d] + r > max_[d] + tol)
         {
             return false;
         }
@@ -691,7 +782,10 @@ Foam::point Foam::grainRegion::sample(grainRandom& rnd, const scalar r) const
         const label nDir = twoD_ ? 2 : 3;
         for (direction d = 0; d < nDir; ++d)
         {
-            c[d] = rnd.sample(min_[d] + r, max_[d] - r);
+            c[d] =
+                spans_[d]
+              ? rnd.sample(min_[d], max_[d])
+              : rnd.sample(min_[d] + r, max_[d] - r);
         }
     }
     if (twoD_) c.z() = zMid_;
@@ -701,7 +795,11 @@ Foam::point Foam::grainRegion::sample(grainRandom& rnd, const scalar r) const
 
 Foam::boundBox Foam::grainRegion::sampleBounds(const scalar r) const
 {
-    const vector shrink(r, r, twoD_ ? 0 : r);
+    vector shrink(r, r, twoD_ ? 0 : r);
+    for (direction d = 0; d < 3; ++d)
+    {
+        if (spans_[d]) shrink[d] = 0;
+    }
     const boundBox bb = bounds();
     return boundBox(bb.min() + shrink, bb.max() - shrink);
 }
@@ -731,7 +829,11 @@ bool Foam::grainRegion::excludes
     }
     for (direction d = 0; d < nDir; ++d)
     {
-        if (hi[d] < min_[d] + r - tol || lo[d] > max_[d] - r + tol)
+        if (spans_[d])
+        {
+            if (hi[d] < min_[d] || lo[d] >= max_[d]) return true;
+        }
+        else if (hi[d] < min_[d] + r - tol || lo[d] > max_[d] - r + tol)
         {
             return true;
         }
@@ -801,10 +903,69 @@ Foam::scalar Foam::grainRegion::latticeSpacing() const
 }
 
 
+Foam::scalar Foam::grainRegion::latticeRepeat(const direction d) const
+{
+    if (twoD_)
+    {
+        return d == vector::X ? 1 : std::sqrt(3.0);
+    }
+    return std::sqrt(2.0);
+}
+
+
+Foam::FixedList<Foam::label, 3> Foam::grainRegion::latticePeriods() const
+{
+    FixedList<label, 3> n(0);
+    const scalar s = latticeSpacing();
+    for (direction d = 0; d < 3; ++d)
+    {
+        if (!spans_[d]) continue;
+        const scalar L = max_[d] - min_[d];
+        const scalar repeat = latticeRepeat(d)*s;
+        n[d] = max(label(1), label(std::round(L/repeat)));
+        // Compressed below the diameter the grains would overlap: one
+        // repeat fewer stretches the lattice instead (s >= d always)
+        if (L/(n[d]*repeat)*s < dMin_*(1 - grainGrid::relTol))
+        {
+            --n[d];
+        }
+        if (n[d] < 1)
+        {
+            FatalIOErrorInFunction(dict_)
+                << "The period " << L << " along "
+                << vector::componentNames[d] << " is too short for a "
+                << arrangementName() << " of grains of diameter " << dMin_
+                << " (one repeat is " << repeat << " at solidFraction "
+                << solidFraction_ << "): use 'arrangement random;' or a "
+                << "lower solidFraction" << exit(FatalIOError);
+        }
+    }
+    return n;
+}
+
+
+Foam::vector Foam::grainRegion::latticeStretch() const
+{
+    vector f(1, 1, 1);
+    const FixedList<label, 3> n = latticePeriods();
+    const scalar s = latticeSpacing();
+    for (direction d = 0; d < 3; ++d)
+    {
+        if (n[d] > 0)
+        {
+            f[d] = (max_[d] - min_[d])/(n[d]*latticeRepeat(d)*s);
+        }
+    }
+    return f;
+}
+
+
 Foam::List<Foam::point> Foam::grainRegion::latticeSites() const
 {
     const scalar r = dMin_/2;
     const scalar s = latticeSpacing();
+    const FixedList<label, 3> periods = latticePeriods();
+    const vector stretch = latticeStretch();
 
     point origin =
         shape_ == shapeType::sphere
@@ -815,20 +976,48 @@ Foam::List<Foam::point> Foam::grainRegion::latticeSites() const
     const boundBox bb = bounds();
     DynamicList<point> sites;
 
+    // Index ranges [lo, hi] of the lattice along each axis: along a periodic
+    // axis exactly the repeats of one period (nPer per repeat), else enough
+    // to cover the region
+    auto range = [&](const direction d, const scalar step, const label nPer)
+    {
+        if (spans_[d])
+        {
+            return std::pair<label, label>(0, nPer*periods[d] - 1);
+        }
+        return std::pair<label, label>
+        (
+            label(std::floor((bb.min()[d] - origin[d])/step)) - 1,
+            label(std::ceil((bb.max()[d] - origin[d])/step)) + 1
+        );
+    };
+    // A site moved by whole periods into [min, max) along the periodic axes
+    auto wrapped = [&](point p)
+    {
+        for (direction d = 0; d < 3; ++d)
+        {
+            if (spans_[d] && p[d] >= max_[d])
+            {
+                p[d] -= max_[d] - min_[d];
+            }
+        }
+        return p;
+    };
+
     if (twoD_)
     {
         // Rows along x, spacing s, every other row shifted by s/2
-        const scalar h = s*std::sqrt(3.0)/2;
-        const label j0 = label(std::floor((bb.min().y() - origin.y())/h)) - 1;
-        const label j1 = label(std::ceil((bb.max().y() - origin.y())/h)) + 1;
-        const label i0 = label(std::floor((bb.min().x() - origin.x())/s)) - 1;
-        const label i1 = label(std::ceil((bb.max().x() - origin.x())/s)) + 1;
-        for (label j = j0; j <= j1; ++j)
+        const scalar sx = s*stretch.x();
+        const scalar h = s*std::sqrt(3.0)/2*stretch.y();
+        const auto js = range(vector::Y, h, 2);
+        const auto is = range(vector::X, sx, 1);
+        for (label j = js.first; j <= js.second; ++j)
         {
             const scalar shift = ((j % 2) + 2) % 2 ? 0.5 : 0;
-            for (label i = i0; i <= i1; ++i)
+            for (label i = is.first; i <= is.second; ++i)
             {
-                const point p = origin + vector((i + shift)*s, j*h, 0);
+                const point p =
+                    wrapped(origin + vector((i + shift)*sx, j*h, 0));
                 if (contains(p, r)) sites.append(p);
             }
         }
@@ -837,6 +1026,7 @@ Foam::List<Foam::point> Foam::grainRegion::latticeSites() const
     {
         // FCC: cubic cells of edge a with 4 sites each
         const scalar a = s*std::sqrt(2.0);
+        const vector edge = a*stretch;
         const vector basis[4] =
         {
             vector(0, 0, 0),
@@ -844,21 +1034,23 @@ Foam::List<Foam::point> Foam::grainRegion::latticeSites() const
             vector(0.5, 0, 0.5),
             vector(0.5, 0.5, 0)
         };
-        label lo[3], hi[3];
+        std::pair<label, label> rs[3];
         for (direction d = 0; d < 3; ++d)
         {
-            lo[d] = label(std::floor((bb.min()[d] - origin[d])/a)) - 1;
-            hi[d] = label(std::ceil((bb.max()[d] - origin[d])/a)) + 1;
+            rs[d] = range(d, edge[d], 1);
         }
-        for (label k = lo[2]; k <= hi[2]; ++k)
+        for (label k = rs[2].first; k <= rs[2].second; ++k)
         {
-            for (label j = lo[1]; j <= hi[1]; ++j)
+            for (label j = rs[1].first; j <= rs[1].second; ++j)
             {
-                for (label i = lo[0]; i <= hi[0]; ++i)
+                for (label i = rs[0].first; i <= rs[0].second; ++i)
                 {
                     for (const vector& b : basis)
                     {
-                        const point p = origin + a*(vector(i, j, k) + b);
+                        const point p = wrapped
+                        (
+                            origin + cmptMultiply(edge, vector(i, j, k) + b)
+                        );
                         if (contains(p, r)) sites.append(p);
                     }
                 }

@@ -16,6 +16,12 @@ Description
     Also holds the small helpers the placement needs: a reproducible random
     number generator and a uniform grid of the placed grains.
 
+    Periodic axes (grainPeriodicity, from the mesh's translational cyclic
+    patch pairs): the grid tests overlaps with the periodic images of the
+    placed grains, and a box region spanning the whole period along such an
+    axis is periodic along it (centres anywhere in [min, max), grains may
+    straddle the cyclic faces, lattices fitted to the period).
+
 SourceFiles
     grainRegion.C
 
@@ -29,6 +35,7 @@ SourceFiles
 #include "wordList.H"
 #include "scalarList.H"
 #include "pointField.H"
+#include "FixedList.H"
 
 #include <cstdint>
 #include <random>
@@ -62,12 +69,36 @@ public:
 };
 
 
+//- The mesh's periodic axes (translational cyclic patch pairs spanning the
+//  mesh along a coordinate axis, as in GrainCloud::addPeriodicity) and the
+//  period [lo, hi) along each
+struct grainPeriodicity
+{
+    FixedList<bool, 3> periodic{false, false, false};
+    point lo{Zero};
+    point hi{Zero};
+
+    bool any() const { return periodic[0] || periodic[1] || periodic[2]; }
+
+    //- The period along axis d
+    scalar length(const direction d) const { return hi[d] - lo[d]; }
+
+    //- c moved by whole periods into [lo, hi) along the periodic axes
+    point wrap(const point& c) const;
+};
+
+
 //- Uniform grid of the placed grains for the overlap test. The cell size is
 //  at least the largest diameter, so that any grain overlapping a new one has
-//  its centre in the new centre's cell or in a neighbour cell.
+//  its centre in the new centre's cell or in a neighbour cell. Along periodic
+//  axes each grain is also stored as its images (shifted by whole periods)
+//  whose centres lie within the largest diameter of the period, so that the
+//  tests below see the grains across the cyclic faces (minimum image).
 class grainGrid
 {
     const bool twoD_;
+    const grainPeriodicity periodicity_;
+    const scalar maxDiameter_;
     point origin_;
     scalar cellSize_;
     label n_[3];
@@ -84,13 +115,15 @@ class grainGrid
 public:
 
     //- bounds: where centres can be; maxDiameter: the largest grain;
-    //  nExpected: the number of grains, which bounds the memory of the grid
+    //  nExpected: the number of grains, which bounds the memory of the grid;
+    //  periodicity: centres lie in [lo, hi) along its periodic axes
     grainGrid
     (
         const boundBox& bounds,
         const scalar maxDiameter,
         const label nExpected,
-        const bool twoD
+        const bool twoD,
+        const grainPeriodicity& periodicity
     );
 
     //- Whether a grain of centre c and radius r would overlap a placed one
@@ -114,9 +147,11 @@ public:
         const label depth
     ) const;
 
-    //- Add a placed grain
+    //- Add a placed grain (centre in [lo, hi) along the periodic axes) and
+    //  its periodic images near the period
     void insert(const point& c, const scalar r);
 
+    //- Number of stored grains, periodic images included
     label size() const { return label(centres_.size()); }
 
     //- Relative tolerance of all contact tests (grain-grain, grain-wall,
@@ -199,6 +234,10 @@ private:
     const bool twoD_;
     //- z of the centres in 2D (the middle of the mesh's z extent)
     const scalar zMid_;
+    //- The mesh's periodicity
+    const grainPeriodicity periodicity_;
+    //- Along which axes the region is periodic: a box spanning the period
+    FixedList<bool, 3> spans_;
 
     shapeType shape_;
     point centre_;
@@ -223,13 +262,14 @@ public:
 
     //- Read and check the region. materials: the names of
     //  grainsCoeffs.materials of constant/nscdProperties in their order;
-    //  meshBounds: the region must lie inside.
+    //  meshBounds: the region must lie inside; periodicity: the mesh's.
     grainRegion
     (
         const dictionary& dict,
         const bool twoD,
         const boundBox& meshBounds,
-        const wordList& materials
+        const wordList& materials,
+        const grainPeriodicity& periodicity
     );
 
 
@@ -251,6 +291,14 @@ public:
         word shapeName() const;
         word arrangementName() const;
 
+        //- Whether the region is periodic along axis d (a box spanning the
+        //  mesh's period along a periodic axis)
+        bool periodic(const direction d) const { return spans_[d]; }
+        bool anyPeriodic() const
+        {
+            return spans_[0] || spans_[1] || spans_[2];
+        }
+
 
     // Geometry
 
@@ -264,10 +312,11 @@ public:
         boundBox bounds() const;
 
         //- Whether the grain (centre c, radius r) lies inside the region
+        //  (along a periodic axis of the region: its centre in [min, max))
         bool contains(const point& c, const scalar r) const;
 
         //- A centre drawn uniformly among those of grains of radius r that
-        //  lie inside the region
+        //  lie inside the region (in [min, max) along its periodic axes)
         point sample(grainRandom& rnd, const scalar r) const;
 
         //- Bounding box of the centres of grains of radius r inside
@@ -289,8 +338,26 @@ public:
         //  fraction is solidFraction: hexagonal in 2D, FCC in 3D
         scalar latticeSpacing() const;
 
+        //- Lattice repeat length along axis d per unit spacing: hexagonal
+        //  1 (x, one row) and sqrt(3) (y, two rows), FCC sqrt(2) (the cube)
+        scalar latticeRepeat(const direction d) const;
+
+        //- The number of lattice repeats along each periodic axis of the
+        //  region (the nearest integer to period/(repeat*spacing), at least
+        //  1, one fewer if the fitted spacing would be below the diameter);
+        //  0 along the other axes
+        FixedList<label, 3> latticePeriods() const;
+
+        //- The factor by which the lattice is stretched along each axis to
+        //  tile the period: period/(periods*repeat*spacing); 1 along
+        //  non-periodic axes
+        vector latticeStretch() const;
+
         //- Lattice sites whose grains lie inside the region, in a fixed
-        //  order: a site at the centre of a sphere, or at min + r of a box
+        //  order: a site at the centre of a sphere, or at min + r of a box;
+        //  along the region's periodic axes the lattice is stretched by
+        //  latticeStretch() and has exactly latticePeriods() repeats, each
+        //  site once, with its centre in [min, max)
         List<point> latticeSites() const;
 };
 

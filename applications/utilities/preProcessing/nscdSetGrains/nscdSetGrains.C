@@ -115,6 +115,7 @@ Usage
 #include "emptyPolyPatch.H"
 #include "wedgePolyPatch.H"
 #include "processorPolyPatch.H"
+#include "cyclicPolyPatch.H"
 #include "OSspecific.H"
 #include "mathematicalConstants.H"
 
@@ -202,8 +203,73 @@ PtrList<dictionary> readRegionDicts
 }
 
 
+//- The mesh's periodic axes, by the grain cloud's rule
+//  (GrainCloud::addPeriodicity): each cyclic patch pair must be
+//  translational along a coordinate axis by the mesh's whole extent, and
+//  makes the grains periodic along that axis over the mesh bounds
+grainPeriodicity meshPeriodicity(const polyMesh& mesh, const bool twoD)
+{
+    grainPeriodicity periodicity;
+    const boundBox& bounds = mesh.bounds();
+    periodicity.lo = bounds.min();
+    periodicity.hi = bounds.max();
+    const label nDir = twoD ? 2 : 3;
+
+    for (const polyPatch& patch : mesh.boundaryMesh())
+    {
+        if (!isA<cyclicPolyPatch>(patch))
+        {
+            continue;
+        }
+        const cyclicPolyPatch& cyclic = refCast<const cyclicPolyPatch>(patch);
+        if (!cyclic.owner())
+        {
+            continue;
+        }
+        const bool translational =
+            cyclic.parallel() && cyclic.separated()
+         && cyclic.separation().size() == 1;
+        label axis = -1;
+        if (translational)
+        {
+            const vector sep = cyclic.separation()[0];
+            for (label d = 0; d < nDir; ++d)
+            {
+                if (mag(mag(sep[d]) - bounds.span()[d]) < 1e-9*bounds.mag())
+                {
+                    axis = d;
+                }
+            }
+            if (axis >= 0 && mag(sep) - mag(sep[axis]) > 1e-9*bounds.mag())
+            {
+                axis = -1;
+            }
+        }
+        if (axis < 0)
+        {
+            FatalErrorInFunction
+                << "Cyclic patch " << cyclic.name() << ": grains are periodic"
+                << " only across translational cyclics along a coordinate"
+                << " axis that span the whole mesh (mesh bounds " << bounds
+                << "); the solver (GrainCloud) refuses this mesh too"
+                << exit(FatalError);
+        }
+        periodicity.periodic[axis] = true;
+        Info<< "Cyclic patches " << cyclic.name() << " and "
+            << cyclic.neighbPatchName() << ": periodic in "
+            << vector::componentNames[axis] << " over ["
+            << bounds.min()[axis] << ", " << bounds.max()[axis] << ")" << nl;
+    }
+    if (periodicity.any())
+    {
+        Info<< endl;
+    }
+    return periodicity;
+}
+
+
 //- Faces that a grain must not cross: every boundary face except those of
-//  empty, wedge and processor patches
+//  empty, wedge, processor and (periodic) cyclic patches
 labelList boundaryFaces(const polyMesh& mesh)
 {
     DynamicList<label> faces;
@@ -214,6 +280,7 @@ labelList boundaryFaces(const polyMesh& mesh)
             isA<emptyPolyPatch>(pp)
          || isA<wedgePolyPatch>(pp)
          || isA<processorPolyPatch>(pp)
+         || isA<cyclicPolyPatch>(pp)
         )
         {
             continue;
@@ -281,6 +348,7 @@ int main(int argc, char *argv[])
     }
     const boundBox& meshBounds = mesh.bounds();
     const scalar depth = twoD ? meshBounds.span().z() : 1;
+    const grainPeriodicity periodicity = meshPeriodicity(mesh, twoD);
 
     // Materials, in the order of grainsCoeffs.materials
     IOdictionary nscdProperties
@@ -346,7 +414,14 @@ int main(int argc, char *argv[])
         regions.set
         (
             ri,
-            new grainRegion(regionDicts[ri], twoD, meshBounds, materials)
+            new grainRegion
+            (
+                regionDicts[ri],
+                twoD,
+                meshBounds,
+                materials,
+                periodicity
+            )
         );
         anyRandom = anyRandom
          || regions[ri].arrangement() == grainRegion::arrangementType::random;
@@ -414,7 +489,7 @@ int main(int argc, char *argv[])
             )
         );
     }
-    auto nearBoundary = [&](const point& c, const scalar r)
+    auto nearBoundaryAt = [&](const point& c, const scalar r)
     {
         return
             boundaryTree
@@ -423,6 +498,34 @@ int main(int argc, char *argv[])
                 c,
                 sqr(r*(1 - grainGrid::relTol))
             ).hit();
+    };
+    // A grain straddling cyclic faces also reaches the boundary near the
+    // other side of the period: test its images there too
+    auto nearBoundary = [&](const point& c, const scalar r)
+    {
+        if (nearBoundaryAt(c, r)) return true;
+        if (!boundaryTree || !periodicity.any()) return false;
+        for (label shift = 0; shift < 27; ++shift)
+        {
+            const label m[3] = {shift % 3 - 1, (shift/3) % 3 - 1, shift/9 - 1};
+            if (m[0] == 0 && m[1] == 0 && m[2] == 0) continue;
+            point x = c;
+            bool crosses = true;
+            for (direction d = 0; d < 3 && crosses; ++d)
+            {
+                if (m[d] == 0) continue;
+                crosses =
+                    periodicity.periodic[d]
+                 && (
+                        m[d] > 0
+                      ? c[d] - r < periodicity.lo[d]
+                      : c[d] + r > periodicity.hi[d]
+                    );
+                x[d] += m[d]*periodicity.length(d);
+            }
+            if (crosses && nearBoundaryAt(x, r)) return true;
+        }
+        return false;
     };
 
     auto boundaryDistance = [&](const point& p, const scalar searchRadius)
@@ -442,7 +545,7 @@ int main(int argc, char *argv[])
     const scalar zMid = 0.5*(meshBounds.min().z() + meshBounds.max().z());
     const vector diagonal(1, 1, twoD ? 0 : 1);
 
-    grainGrid grid(placementBounds, maxDiameter, nExpected, twoD);
+    grainGrid grid(placementBounds, maxDiameter, nExpected, twoD, periodicity);
     DynamicList<grainRecord> grains(nExpected);
 
     Info<< "Placing grains in " << regions.size() << " region(s) of a "
@@ -652,8 +755,21 @@ int main(int argc, char *argv[])
         Info<< "Region " << region.name() << ": " << region.shapeName()
             << ", " << region.arrangementName() << ", material "
             << region.materialName() << " (index " << region.material()
-            << ")" << nl
-            << "    grains          " << n << nl;
+            << ")" << nl;
+        if (region.anyPeriodic())
+        {
+            Info<< "    periodic in    ";
+            for (direction dir = 0; dir < 3; ++dir)
+            {
+                if (region.periodic(dir))
+                {
+                    Info<< ' ' << vector::componentNames[dir];
+                }
+            }
+            Info<< " (spans the period: grains may straddle the cyclic "
+                << "faces)" << nl;
+        }
+        Info<< "    grains          " << n << nl;
         if (region.polydisperse())
         {
             Info<< "    diameter        uniform in [" << region.minDiameter()
@@ -689,6 +805,27 @@ int main(int argc, char *argv[])
                 << " (nearest neighbours), sites in the region "
                 << regionSites[ri].size() << ", dropped " << dropped
                 << " (mesh boundary or earlier grains)" << nl;
+            if (region.anyPeriodic())
+            {
+                const FixedList<label, 3> periods = region.latticePeriods();
+                const vector stretch = region.latticeStretch();
+                Info<< "    fitted to the period:";
+                for (direction dir = 0; dir < 3; ++dir)
+                {
+                    if (region.periodic(dir))
+                    {
+                        Info<< ' ' << vector::componentNames[dir] << ' '
+                            << periods[dir] << " repeats of "
+                            << region.latticeRepeat(dir)
+                              *region.latticeSpacing()*stretch[dir]
+                            << " (stretch " << stretch[dir] << ")";
+                    }
+                }
+                Info<< ", bulk solid fraction "
+                    << region.solidFraction()
+                      /(stretch.x()*stretch.y()*(twoD ? 1 : stretch.z()))
+                    << nl;
+            }
         }
         Info<< endl;
     }
