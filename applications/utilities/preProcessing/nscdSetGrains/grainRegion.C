@@ -321,9 +321,16 @@ void Foam::grainGrid::insert(const point& c, const scalar r)
     // The grain, and its images (shifts by -1, 0, +1 periods along each
     // periodic axis) whose centres are within the largest diameter of the
     // period: no other image can touch a grain centred in the period
-    for (label shift = 0; shift < 27; ++shift)
+    const label nShifts = periodicity_.any() ? 27 : 1;
+    for (label shift = 0; shift < nShifts; ++shift)
     {
-        const label m[3] = {shift % 3 - 1, (shift/3) % 3 - 1, shift/9 - 1};
+        // shift 0 of a non-periodic grid is the grain itself
+        const label m[3] =
+        {
+            nShifts == 1 ? 0 : shift % 3 - 1,
+            nShifts == 1 ? 0 : (shift/3) % 3 - 1,
+            nShifts == 1 ? 0 : shift/9 - 1
+        };
         point x = c;
         bool keep = true;
         for (direction d = 0; d < 3 && keep; ++d)
@@ -936,8 +943,8 @@ Foam::FixedList<Foam::label, 3> Foam::grainRegion::latticePeriods() const
                 << vector::componentNames[d] << " is too short for a "
                 << arrangementName() << " of grains of diameter " << dMin_
                 << " (one repeat is " << repeat << " at solidFraction "
-                << solidFraction_ << "): use 'arrangement random;' or a "
-                << "lower solidFraction" << exit(FatalIOError);
+                << solidFraction_ << "): use smaller grains, a longer period or "
+                << "'arrangement random;'" << exit(FatalIOError);
         }
     }
     return n;

@@ -58,6 +58,8 @@ Usage
                 // shape      box;      // box: min, max
                 // min        (0 0 0);
                 // max        (0.1 0.02 0.1);
+                //            (spanning the mesh along an axis made
+                //            periodic by cyclic patches: periodic along it)
 
                 arrangement   random;   // random | lattice
                 solidFraction 0.2;      // of the region (areal in 2D)
@@ -73,15 +75,46 @@ Usage
 
     Every grain lies entirely inside its region and inside the mesh: at a
     distance >= its radius from every boundary face (walls and every other
-    patch except empty, wedge and processor ones: cyclic patches are treated
-    as walls, grains do not straddle them), with its centre in a cell, and
-    overlaps no other grain, of its region or of an earlier one.
+    patch except empty, wedge, processor and cyclic ones), with its centre in
+    a cell, and overlaps no other grain, of its region or of an earlier one
+    (along periodic axes: nor any periodic image of one).
+
+    Periodic boxes: a cyclic patch pair makes the grains periodic along a
+    coordinate axis by the rule of the solver's grain cloud
+    (GrainCloud::addPeriodicity): the pair must be a translation along that
+    axis by the whole mesh extent, and the period is the mesh bounds
+    [lo, hi) along it; any other cyclic pair is an error, as in the solver.
+    Along a periodic axis:
+      - overlaps are tested with the periodic images of the placed grains
+        (minimum image), for every region;
+      - a box region whose min and max are the mesh bounds along that axis
+        (to 1e-9 of the mesh size) is periodic along it: grain centres lie
+        anywhere in [min, max), so grains straddle the cyclic faces (the
+        centre is the one in the mesh; the part across the face is the
+        periodic image), and the solid fraction is that of the whole box
+        (no gap layer at the cyclic faces). Its walls along the other axes
+        still keep grains a radius away. A box short of the period, or a
+        sphere, keeps its grains inside itself as in a walled mesh;
+      - a lattice in such a box tiles the period without a gap or an
+        overlap at the seam: it has n repeats along the axis (one repeat is
+        the spacing s along x and sqrt(3) s, two rows, along y for the
+        hexagonal lattice, the cubic cell sqrt(2) s for FCC), n the nearest
+        integer to period/repeat (at least 1; one fewer if the lattice would
+        then be compressed below a nearest-neighbour distance of one
+        diameter, as near the densest packing), and the lattice is stretched
+        along that axis alone by period/(n repeat) to fit. The log gives n,
+        the stretch and the bulk solid fraction target/(product of the
+        stretches) that results; the first site is still at min + r, every
+        site appears once, with its centre in [min, max). A period too short
+        for one repeat is an error.
+    The written centres are in [lo, hi) along every periodic axis.
 
     random: random sequential addition (RSA): grains are drawn (for a
     distribution: diameters uniform by number, as many as bring the solid
     measure closest to the target; then the largest first) and each is put at
     the first of up to maxAttempts uniformly drawn positions where it
-    overlaps nothing, found with a uniform grid of the placed grains. Once
+    overlaps nothing, found with a uniform grid of the placed grains (and of
+    their periodic images near the period). Once
     grains need about 100 attempts on average, positions are drawn in the
     voxels (edge d/3, d/4 in 2D, of the smallest grain) not yet found to be
     entirely excluded, which keeps the positions uniform over the free space
@@ -98,9 +131,10 @@ Usage
     0.7405, the densest packings); a site sits at the centre of a sphere
     region, or at min + r of a box region. Sites whose grains would leave the
     region are not used, so the achieved fraction is what the lattice gives
-    in the region (below the target by the region's boundary layer); sites
-    near the mesh boundary or on grains of earlier regions are dropped and
-    counted.
+    in the region (below the target by the region's boundary layer, none
+    along periodic axes, where the lattice is fitted to the period as above);
+    sites near the mesh boundary or on grains of earlier regions are dropped
+    and counted.
 
 \*---------------------------------------------------------------------------*/
 
@@ -818,7 +852,7 @@ int main(int argc, char *argv[])
                             << periods[dir] << " repeats of "
                             << region.latticeRepeat(dir)
                               *region.latticeSpacing()*stretch[dir]
-                            << " (stretch " << stretch[dir] << ")";
+                            << " (stretch " << stretch[dir] << ");";
                     }
                 }
                 Info<< ", bulk solid fraction "
