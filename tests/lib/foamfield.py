@@ -99,3 +99,21 @@ def read_lagrangian_field(path):
     if len(values) != count:
         raise ValueError(f"{path}: expected {count} values, read {len(values)}")
     return values
+
+
+def read_patch_scalars(path, patch, entry="value"):
+    """A scalar entry (value, gradient, ...) of one patch of a field file, as a list of floats."""
+    text = _strip_comments(open(path).read())
+    block = re.search(r"\b%s\s*\{([^}]*)\}" % re.escape(patch), text.split("boundaryField", 1)[1])
+    if not block:
+        raise ValueError(f"{path}: no patch {patch}")
+    match = re.search(r"\b%s\s+(uniform\s+(%s)|nonuniform\s+List<scalar>\s*(\d+)\s*\(([^)]*)\))"
+                      % (entry, _number), block.group(1))
+    if not match:
+        raise ValueError(f"{path}: patch {patch} has no scalar entry {entry}")
+    if match.group(2) is not None:
+        return [float(match.group(2))]
+    values = [float(v) for v in re.findall(_number, match.group(4))]
+    if len(values) != int(match.group(3)):
+        raise ValueError(f"{path}: patch {patch}: expected {match.group(3)} values in {entry}")
+    return values

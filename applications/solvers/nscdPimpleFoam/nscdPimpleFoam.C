@@ -31,6 +31,8 @@ Description
 #include "pimpleControl.H"
 #include "fvOptions.H"
 #include "solidPhase.H"
+#include "wallFvPatch.H"
+#include "fixedFluxPressureFvPatchScalarField.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 

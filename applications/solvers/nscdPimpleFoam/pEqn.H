@@ -27,6 +27,32 @@ if (solid->active())
 {
     phiForces = fvc::flux(rAU*solid->Kd()*solid->UsDrag());
     phiHbyA += phiForces();
+
+    // On fixed-velocity patches other than walls (inlets) give
+    // fixedFluxPressure the flux of the boundary cell's HbyA, not of the
+    // prescribed velocity: its gradient then carries the drag of the
+    // boundary half cell (a porous medium or a bed on a sieve inlet), where
+    // with the prescribed velocity it would be zero and the boundary cell's
+    // velocity half the Darcy value
+    forAll(phiHbyA.boundaryField(), patchi)
+    {
+        const fvPatch& patch = mesh.boundary()[patchi];
+        if
+        (
+            !U.boundaryField()[patchi].assignable()
+         && !patch.coupled()
+         && !isA<wallFvPatch>(patch)
+         && isA<fixedFluxPressureFvPatchScalarField>
+            (
+                p_rgh.boundaryField()[patchi]
+            )
+        )
+        {
+            phiHbyA.boundaryFieldRef()[patchi] =
+                (HbyA.boundaryField()[patchi].patchInternalField() & patch.Sf())
+              + phiForces().boundaryField()[patchi];
+        }
+    }
 }
 
 surfaceScalarField alphaPhiHbyA("alphaPhiHbyA", alphaf*phiHbyA);
