@@ -115,8 +115,6 @@ class GrainCloud
     scalar smallestRadius_;
     vector gravity_;
 
-    //- Last fluid force on each grain [N], for output
-    List<vector> fluidForce_;
     //- Per grain mesh-side inertia (2D: times the depth)
     scalarField inertias_;
 

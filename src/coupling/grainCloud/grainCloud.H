@@ -108,6 +108,10 @@ protected:
         //  a wall or a fixed grain in any sub-step
         boolList held_;
 
+        //- Of the last evolve: the fluid force on each grain, the explicit
+        //  force plus the drag over the step [N]
+        List<vector> fluidForce_;
+
     grainStepReport report_;
 
 public:
@@ -141,6 +145,7 @@ public:
         const scalarField& masses() const { return masses_; }
         const List<vector>& dragVelocities() const { return dragVelocities_; }
         const boolList& held() const { return held_; }
+        const List<vector>& fluidForces() const { return fluidForce_; }
         //- Cell containing each centre
         const labelList& cells() const { return cells_; }
 

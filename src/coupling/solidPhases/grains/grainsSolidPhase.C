@@ -71,6 +71,8 @@ Foam::solidPhases::grains::grains
     clippedVolume_(0),
     solidVolumeError_(0),
     dragImbalance_(0),
+    outerCorrector_(0),
+    outerChange_(-1),
     stepStart_(clock::now()),
     timeGrains_(0),
     timeDetection_(0),
@@ -252,6 +254,8 @@ void Foam::solidPhases::grains::project()
 void Foam::solidPhases::grains::storeState()
 {
     cloud_->storeState();
+    outerCorrector_ = 0;
+    outerChange_ = -1;
     timeGrains_ = 0;
     timeDetection_ = 0;
     timeContact_ = 0;
@@ -344,6 +348,29 @@ void Foam::solidPhases::grains::correct
            *(UsDrag_.primitiveField() - U.primitiveField())
         );
         dragImbalance_ = scale > VSMALL ? mag(onGrains + onFluid)/scale : 0;
+
+        // How much the fluid force on the grains still changed from the
+        // previous outer corrector: the outer loop's residual (the drag
+        // imbalance above cannot show it, both drags see the same U)
+        List<vector> fluidForce(nGrains);
+        scalar change = 0, size = 0;
+        forAll(fluidForce, i)
+        {
+            fluidForce[i] = cloud.fluidForces()[i];
+            if (outerCorrector_ > 0)
+            {
+                change += mag(fluidForce[i] - lastFluidForce_[i]);
+                size += mag(fluidForce[i]);
+            }
+        }
+        if (outerCorrector_ > 0)
+        {
+            reduce(change, sumOp<scalar>());
+            reduce(size, sumOp<scalar>());
+            outerChange_ = size > VSMALL ? change/size : 0;
+        }
+        lastFluidForce_.transfer(fluidForce);
+        ++outerCorrector_;
     }
 
     timeCoupling_ +=
@@ -376,6 +403,10 @@ void Foam::solidPhases::grains::endStep()
     if (!dry_)
     {
         Info<< ", drag imbalance " << dragImbalance_;
+        if (outerChange_ >= 0)
+        {
+            Info<< ", outer change " << outerChange_;
+        }
     }
     Info
         << "; time fluid " << max(stepTime - timeGrains_ - timeCoupling_, 0)

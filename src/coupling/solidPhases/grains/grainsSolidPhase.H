@@ -137,6 +137,18 @@ private:
         //- |drag on grains + drag on fluid| / sum of |drag on each grain|
         scalar dragImbalance_;
 
+    // Convergence of the outer loop
+
+        //- The fluid force on each grain from the last outer corrector
+        List<vector> lastFluidForce_;
+
+        //- Correctors of the current step so far
+        label outerCorrector_;
+
+        //- sum |F_k - F_k-1| / sum |F_k| over the grains' fluid forces of
+        //  the last two outer correctors (-1 with one corrector)
+        scalar outerChange_;
+
     // Wall-clock seconds of the current step
 
         clock::time_point stepStart_;

@@ -135,7 +135,7 @@ _LINE = re.compile(r"^grains (\d+), contacts (\d+) \((\d+) active\).*$", re.M)
 def grain_lines(log_path):
     """Per-step log lines as dicts: count, contacts, active, residual, interpenetration, minAlpha,
     clipped, clippedVolume (solid volume over the alphaMin limit, m^3), volumeError, dragImbalance
-    (None in dry mode), converged, line."""
+    (None in dry mode), outerChange (None with one outer corrector), converged, line."""
     out = []
     for m in _LINE.finditer(open(log_path).read()):
         line = m.group(0)
@@ -156,6 +156,7 @@ def grain_lines(log_path):
             "clippedVolume": grab(r"clipped \d+ cells \(raw min (?:%s), (%s) m\^3\)" % (NUMBER, NUMBER)) or 0.0,
             "volumeError": grab(r"solid volume error (%s)" % NUMBER),
             "dragImbalance": grab(r"drag imbalance (%s)" % NUMBER),
+            "outerChange": grab(r"outer change (%s)" % NUMBER),
             "line": line,
         })
     return out
