@@ -1014,7 +1014,7 @@ void Foam::GrainCloud<Dim>::evolve(const scalar deltaT)
             dragVelocities_[ids[k]] +=
                 fromEngine<Dim>(grains.velocity[k], 0)/scalar(nSub);
         }
-        const std::vector<char> held = sys.supportedGrains();
+        const std::vector<char> held = sys.heldGrains();
         forAll(held_, id)
         {
             held_[id] = held_[id] || held[id];

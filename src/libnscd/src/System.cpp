@@ -544,12 +544,12 @@ template<int Dim> StepReport System<Dim>::step(double h) {
   return report;
 }
 
-template<int Dim> std::vector<char> System<Dim>::supportedGrains() const {
+template<int Dim> std::vector<char> System<Dim>::heldGrains() const {
   const int n = grains_.size();
   const std::vector<int>& ids = problemStableIds_.empty() ? grains_.stableId : problemStableIds_;
   // union-find over the grains plus one node (n) for all walls and fixed grains
   std::vector<int> parent(n + 1);
-  for (int k = 0; k <= n; ++k) parent[k] = grains_.fixed.size() > std::size_t(k) && grains_.fixed[k] ? n : k;
+  for (int k = 0; k <= n; ++k) parent[k] = k < n && grains_.fixed[k] ? n : k;
   auto root = [&](int k) {
     while (parent[k] != k) k = parent[k] = parent[parent[k]];
     return k;

@@ -326,11 +326,12 @@ void Foam::solidPhases::grains::correct
     {
         // Newton's third law for the drag: the grains' drag, with the fluid
         // velocity they were given, against the fluid's (linearised) drag
-        // with the same fluid velocity. Equal to round-off when the projection weights did
-        // not change in the step (grains at rest); otherwise the difference
-        // measures how far the staggered step is from its fixed point.
-        // Relative to the sum of the drags' magnitudes, which does not
-        // vanish when the drags cancel or are at round-off
+        // with the same fluid velocity. Equal to round-off when the
+        // projection weights did not change in the step (grains at rest);
+        // otherwise the difference measures how far the staggered step is
+        // from its fixed point. Relative to the sum of the drags'
+        // magnitudes, which does not vanish when the drags cancel or are at
+        // round-off
         vector onGrains(Zero);
         scalar scale = 0;
         forAll(betaLast_, i)

@@ -161,7 +161,7 @@ template<int Dim> class System {
   // cluster of pressed contacts reaches a wall or a fixed grain; fixed grains
   // count as held). A coupled fluid linearises the drag of held and of free
   // grains differently.
-  std::vector<char> supportedGrains() const;
+  std::vector<char> heldGrains() const;
 
   // ---- PIMPLE outer loop
   State saveState() const;

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// supportedGrains: a grain is held when a chain of pressed contacts links it to
+// heldGrains: a grain is held when a chain of pressed contacts links it to
 // a wall or a fixed grain. A tower on a plane is held from bottom to top; a
 // pair of touching grains in free fall, and a grain merely near the plane
 // (no impulse), are not; a grain resting on a fixed grain is.
@@ -9,7 +9,7 @@
 
 namespace {
 
-template<int Dim> void checkSupport() {
+template<int Dim> void checkHeld() {
   using Vec = nscd::VecT<Dim>;
   const double r = 0.01, h = 1e-3;
   const Vec up = nscdtest::up<Dim>();
@@ -37,7 +37,7 @@ template<int Dim> void checkSupport() {
 
   const auto report = sys.step(h);
   ASSERT_TRUE(report.converged);
-  const std::vector<char> held = sys.supportedGrains();
+  const std::vector<char> held = sys.heldGrains();
   // tower 3, grain on the fixed one 1, and the open pair and the hovering grain
   ASSERT_EQ(report.contacts, 6);
   ASSERT_EQ(held.size(), std::size_t(sys.numGrains()));
@@ -49,7 +49,7 @@ template<int Dim> void checkSupport() {
   EXPECT_FALSE(held[hovering]);
 }
 
-TEST(Support, Spheres) { checkSupport<3>(); }
-TEST(Support, Disks) { checkSupport<2>(); }
+TEST(Held, Spheres) { checkHeld<3>(); }
+TEST(Held, Disks) { checkHeld<2>(); }
 
 }  // namespace
