@@ -8,7 +8,7 @@
 #include "IOField.H"
 #include "IOdictionary.H"
 #include "wallPolyPatch.H"
-#include "cyclicPolyPatch.H"
+#include "grainPeriodicAxis.H"
 #include "emptyPolyPatch.H"
 #include "uniformDimensionedFields.H"
 #include "OSspecific.H"
@@ -397,51 +397,16 @@ void Foam::GrainCloud<Dim>::addPeriodicity()
 
     for (const polyPatch& patch : mesh_.boundaryMesh())
     {
-        if (!isA<cyclicPolyPatch>(patch))
-        {
-            continue;
-        }
-        const cyclicPolyPatch& cyclic = refCast<const cyclicPolyPatch>(patch);
-        if (!cyclic.owner())
-        {
-            continue;
-        }
-        // The grains' periodic box is axis-aligned and spans the mesh
-        const bool translational =
-            cyclic.parallel() && cyclic.separated()
-         && cyclic.separation().size() == 1;
-        label axis = -1;
-        if (translational)
-        {
-            const vector s = cyclic.separation()[0];
-            for (label d = 0; d < Dim; ++d)
-            {
-                if (mag(mag(s[d]) - bounds.span()[d]) < 1e-9*bounds.mag())
-                {
-                    axis = d;
-                }
-            }
-            if (axis >= 0 && mag(s) - mag(s[axis]) > 1e-9*bounds.mag())
-            {
-                axis = -1;
-            }
-        }
+        const label axis = grainPeriodicAxis(patch, Dim);
         if (axis < 0)
         {
-            FatalErrorInFunction
-                << "Cyclic patch " << cyclic.name() << ": grains are periodic"
-                << " only across translational cyclics along a coordinate"
-                << " axis that span the whole mesh (mesh bounds " << bounds
-                << ")" << exit(FatalError);
+            continue;
         }
-        else
-        {
-            periodicity.periodic[axis] = true;
-            periodicity.lo[axis] = bounds.min()[axis];
-            periodicity.hi[axis] = bounds.max()[axis];
-            any = true;
-        }
-        Info<< "    cyclic patch " << cyclic.name() << ": grains periodic in "
+        periodicity.periodic[axis] = true;
+        periodicity.lo[axis] = bounds.min()[axis];
+        periodicity.hi[axis] = bounds.max()[axis];
+        any = true;
+        Info<< "    cyclic patch " << patch.name() << ": grains periodic in "
             << vector::componentNames[axis] << nl;
     }
 

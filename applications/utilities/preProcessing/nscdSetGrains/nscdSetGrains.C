@@ -139,6 +139,7 @@ Usage
 \*---------------------------------------------------------------------------*/
 
 #include "argList.H"
+#include "grainPeriodicAxis.H"
 #include "Time.H"
 #include "fvMesh.H"
 #include "IOdictionary.H"
@@ -251,43 +252,12 @@ grainPeriodicity meshPeriodicity(const polyMesh& mesh, const bool twoD)
 
     for (const polyPatch& patch : mesh.boundaryMesh())
     {
-        if (!isA<cyclicPolyPatch>(patch))
+        const label axis = grainPeriodicAxis(patch, nDir);
+        if (axis < 0)
         {
             continue;
         }
         const cyclicPolyPatch& cyclic = refCast<const cyclicPolyPatch>(patch);
-        if (!cyclic.owner())
-        {
-            continue;
-        }
-        const bool translational =
-            cyclic.parallel() && cyclic.separated()
-         && cyclic.separation().size() == 1;
-        label axis = -1;
-        if (translational)
-        {
-            const vector sep = cyclic.separation()[0];
-            for (label d = 0; d < nDir; ++d)
-            {
-                if (mag(mag(sep[d]) - bounds.span()[d]) < 1e-9*bounds.mag())
-                {
-                    axis = d;
-                }
-            }
-            if (axis >= 0 && mag(sep) - mag(sep[axis]) > 1e-9*bounds.mag())
-            {
-                axis = -1;
-            }
-        }
-        if (axis < 0)
-        {
-            FatalErrorInFunction
-                << "Cyclic patch " << cyclic.name() << ": grains are periodic"
-                << " only across translational cyclics along a coordinate"
-                << " axis that span the whole mesh (mesh bounds " << bounds
-                << "); the solver (GrainCloud) refuses this mesh too"
-                << exit(FatalError);
-        }
         periodicity.periodic[axis] = true;
         Info<< "Cyclic patches " << cyclic.name() << " and "
             << cyclic.neighbPatchName() << ": periodic in "

@@ -212,7 +212,7 @@ void Foam::solidPhases::grains::project()
     const scalar dt = mesh_.time().deltaTValue();
     const label nSub = max(cloud.report().subSteps, label(1));
     const bool stepTaken = UgrainLast_.size() == nGrains;
-    betaFluid_.setSize(nGrains);
+    List<scalar> betaFluid(nGrains);
     List<vector> dragMomentum(nGrains);
     forAll(dragMomentum, i)
     {
@@ -225,14 +225,14 @@ void Foam::solidPhases::grains::project()
             const scalar m = cloud.masses()[i];
             b = -m*std::expm1(-nSub*std::log1p(beta*dt/(nSub*m)))/dt;
         }
-        betaFluid_[i] = b;
+        betaFluid[i] = b;
         dragMomentum[i] =
             stepTaken
           ? b*UgrainLast_[i] - beta*(UgrainLast_[i] - ubar)
           : b*ubar;
     }
     scalarField dragDensity;
-    projection_->spread(betaFluid_, dragDensity);
+    projection_->spread(betaFluid, dragDensity);
     vectorField dragFlux;
     projection_->spread(dragMomentum, dragFlux);
 

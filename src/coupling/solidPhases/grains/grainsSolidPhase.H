@@ -117,10 +117,6 @@ private:
     //- Implicit drag coefficient of each grain in the current step [N s/m]
     List<scalar> betaLast_;
 
-    //- The fluid's linearised drag coefficient b_i of each grain [N s/m]
-    //  (see Description)
-    List<scalar> betaFluid_;
-
     //- The fluid velocity given to each grain in the current step
     List<vector> UgrainLast_;
 
