@@ -16,6 +16,10 @@ set(NSCD_LIBNSCD "$ENV{NSCD_LIBNSCD}" CACHE PATH "libnscd install prefix")
 if(NOT NSCD_LIBNSCD)
   message(FATAL_ERROR "Set NSCD_LIBNSCD (source /work/main/etc/bashrc or pass -DNSCD_LIBNSCD=prefix)")
 endif()
+# Found anew at every configure: cached results would keep the headers and library of
+# the prefix a build directory was first configured with when NSCD_LIBNSCD changes.
+unset(NSCD_INCLUDE_DIR CACHE)
+unset(NSCD_LIBRARY CACHE)
 find_path(NSCD_INCLUDE_DIR nscd/System.hpp PATHS "${NSCD_LIBNSCD}/include" NO_DEFAULT_PATH)
 find_library(NSCD_LIBRARY nscd PATHS "${NSCD_LIBNSCD}/lib" NO_DEFAULT_PATH)
 if(NOT NSCD_INCLUDE_DIR OR NOT NSCD_LIBRARY)

@@ -22,8 +22,8 @@
 //       are accepted, since a settled bed carries ~1e-3 r_min of interpenetration).
 //   deposit ... --dump PREFIX --dump-step K [--dump-step K2 ...]
 //       also writes the contact problem of step K to PREFIX.K (writeLastContactProblem).
-//   deposit ... --accel nesterov
-//       SolverSettings::acceleration (default none: plain NLGS).
+//   deposit ... --accel none
+//       SolverSettings::acceleration (default nesterov, the library's; none: plain NLGS).
 //   deposit --dim 3 --replay FILE [--tol 1e-4] [--max-iter N] [--ref-tol 1e-10] [--ref-max-iter N]
 //       solves a dumped problem with plain and Nesterov-accelerated NLGS to --tol
 //       (3 interleaved rounds, median CPU) and compares both with a reference solution.
@@ -75,7 +75,7 @@ struct Options {
   unsigned seed = 1;
   std::string init, out, phiFile, start, dump, replay;
   std::vector<long> dumpSteps;  // --dump-step K (repeatable): write step K's contact problem to DUMP.K
-  std::string accel = "none";
+  std::string accel = "nesterov";
   double refTol = 1e-10;    // --ref-tol: tolerance of the --replay reference solution
   int refMaxIter = 200000;  // --ref-max-iter: its sweep cap   // --accel none|nesterov: SolverSettings::acceleration
   bool initOnly = false;

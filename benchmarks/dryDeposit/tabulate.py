@@ -26,7 +26,10 @@ def keyvalues(path):
 
 
 def nscd(dim, n):
-    return keyvalues(os.path.join(runs, "nscd%dd_%d.log" % (dim, n)))
+    r = keyvalues(os.path.join(runs, "nscd%dd_%d.log" % (dim, n)))
+    if r:
+        r.update(keyvalues(os.path.join(runs, "nscd%dd_%d.load" % (dim, n))))
+    return r
 
 
 def liggghts(n):
@@ -40,14 +43,17 @@ def liggghts(n):
     log = open(os.path.join(d, "log.liggghts")).read()
     screen = open(os.path.join(d, "stdout.txt")).read()
     r["loop_wall"] = sum(float(x) for x in re.findall(r"Loop time of ([0-9.eE+-]+) on", log))
-    steps = [int(x) for x in re.findall(r"^\s+(\d+)\s+\d+\s+\S+\s+\S+\s*$", log, re.M)]
-    r["steps"] = max(steps) if steps else 0
+    # thermo lines: step atoms ke vmax f_ts[1] f_ts[2] f_ts[3]
+    thermo = [[float(x) for x in line.split()] for line in log.splitlines()
+              if re.match(r"^\s+\d+\s+\d+(\s+[-+0-9.eE]+){5}\s*$", line)]
+    r["steps"] = int(max(t[0] for t in thermo)) if thermo else 0
+    r["rayleigh_frac"] = max((t[4] for t in thermo), default=float("nan"))
+    r["hertz_frac"] = max((t[5] for t in thermo), default=float("nan"))
+    r["skin_frac"] = max((t[6] for t in thermo), default=float("nan"))
     m = re.search(r"^AT_REST time ([0-9.eE+-]+) vmax ([0-9.eE+-]+)", log, re.M)
     r["t_end"], r["vmax_end"] = (float(m.group(1)), float(m.group(2))) if m else (float("nan"), float("nan"))
-    fr = re.findall(r"time-step is ([0-9.]+) % of rayleigh", screen)
-    r["rayleigh_pct"] = float(fr[-1]) if fr else float("nan")
-    fh = re.findall(r"time-step is ([0-9.]+) % of hertz", screen)
-    r["hertz_pct"] = max(float(x) for x in fh) if fh else float("nan")
+    r["warnings"] = len(re.findall(r"^WARNING", screen, re.M))
+    r.update({"liggghts_" + k: v for k, v in keyvalues(os.path.join(d, "load.txt")).items()})
     pair = wall = 0.0
     for line in open(os.path.join(d, "overlap.txt")):
         if line.startswith("#"):
@@ -94,9 +100,12 @@ print("- libnscd: `%s` (libnscd.so md5 %s); project git HEAD %s%s" % (
     " (src/libnscd has uncommitted changes)" if sh("git -C '%s' status --porcelain src/libnscd" % project) else ""))
 print("- LIGGGHTS: %s" % sh("dpkg-query -W -f='${Package} ${Version}' liggghts"))
 print("- parameters: %s" % E["DEPOSIT_PARAMS"])
-print("- the libnscd and LIGGGHTS streams ran concurrently (one single-threaded process each). "
-      "CPU = user + system time of the process (libnscd: of the time loop only), the primary cost measure "
-      "on a shared machine; wall = elapsed time of the same part.\n")
+print("- one case at a time under `nice -n 10` (both engines single-threaded): for each N the libnscd 3D deposit "
+      "and then the LIGGGHTS deposit of the same grains, back to back in this invocation; then the 2D cases. "
+      "Wall = elapsed time of the time loop (libnscd: the step loop; LIGGGHTS: the sum of its `Loop time`s); "
+      "CPU = user + system time (libnscd: of the time loop; LIGGGHTS: of the whole process, set-up and "
+      "diagnostics included). The machine is shared with other work (1-minute load average at the start and end "
+      "of each case in the tables), so wall times carry that load; CPU times are less sensitive to it.\n")
 
 if E.get("DEPOSIT_NOTE"):
     print("- note: %s\n" % E["DEPOSIT_NOTE"])
@@ -106,21 +115,22 @@ for dim in (3, 2):
     print("## 6a. libnscd, %dD %s\n" % (dim, what))
     print("| N | steps | physical time (s) | at rest | wall (s) | CPU (s) | CPU us/grain-step | "
           "NLGS sweeps/step mean (max) | steps not converged | detection share | max interpenetration / r_min | "
-          "peak RSS - baseline per grain (B) | packing fraction |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+          "peak RSS - baseline per grain (B) | packing fraction | load start / end |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     rows = []
     for n in sizes:
         r = nscd(dim, n)
         if not r:
-            print("| %d | failed or not run | | | | | | | | | | | |" % n)
+            print("| %d | failed or not run | | | | | | | | | | | | |" % n)
             continue
         rows.append(r)
-        print("| %d | %d | %s | %s | %s | %s | %s | %s (%d) | %d | %s | %s | %s | %s |" % (
+        print("| %d | %d | %s | %s | %s | %s | %s | %s (%d) | %d | %s | %s | %s | %s | %s / %s |" % (
             r["n"], r["steps"], f(r["physical_time"]), "yes" if r["at_rest"] else "no (time cap)",
             f(r["wall_seconds"]), f(r["cpu_seconds"]), f(r["cpu_us_per_grain_step"]), f(r["nlgs_mean"], "%.0f"),
             r["nlgs_max"], r["not_converged_steps"], f(r["share_detection"], "%.2f"),
             f(r["max_interpenetration_over_rmin"], "%.2e"), f(r["bytes_per_grain"], "%.0f"),
-            f(r["phi"], "%.3f") if r["at_rest"] else f(r["phi"], "(%.3f, not settled)")))
+            f(r["phi"], "%.3f") if r["at_rest"] else f(r["phi"], "(%.3f, not settled)"),
+            f(r.get("load_start"), "%.2f"), f(r.get("load_end"), "%.2f")))
     print("\nCommon window: the first %g s of physical time of every run (the N = 1e5 run stops there):\n" % window)
     print("| N | steps | wall us/grain-step | CPU us/grain-step | NLGS sweeps/step | detection share |")
     print("|---|---|---|---|---|---|")
@@ -140,30 +150,37 @@ for dim in (3, 2):
                                   last["window_us_per_grain_step"] / base["window_us_per_grain_step"]))
     print()
 
-print("## 6b. LIGGGHTS vs libnscd, 3D\n")
-print("| N | LIGGGHTS steps | physical time (s) | at rest | CPU (s) | wall (s) | CPU us/grain-step | "
-      "max overlap pair / wall (% of r_min) | packing fraction | libnscd CPU (s) | libnscd wall (s) | "
-      "libnscd packing fraction | CPU ratio LIGGGHTS/libnscd | wall ratio |")
-print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+print("## 6b. LIGGGHTS vs libnscd, 3D, side by side\n")
+print("| N | LIGGGHTS steps | physical time (s) | at rest | LIGGGHTS wall (s) | LIGGGHTS CPU (s) | "
+      "LIGGGHTS CPU us/grain-step | max overlap pair / wall (% of r_min) | LIGGGHTS packing fraction | "
+      "libnscd steps | libnscd wall (s) | libnscd CPU (s) | libnscd packing fraction | packing fraction difference | "
+      "**wall ratio libnscd / LIGGGHTS** | CPU ratio libnscd / LIGGGHTS | load start / end (libnscd; LIGGGHTS) |")
+print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
 rmin = 0.9e-3
 for n in lsizes:
     lr, nr = liggghts(n), nscd(3, n)
-    if not lr:
-        print("| %d | failed or not run | | | | | | | | | | | | |" % n)
+    if not lr or not nr:
+        print("| %d | failed or not run | | | | | | | | | | | | | | | |" % n)
         continue
     at_rest = lr["vmax_end"] < 5e-3
-    ratio_cpu = lr["cpu"] / nr["cpu_seconds"] if nr else float("nan")
-    ratio_wall = lr["loop_wall"] / nr["wall_seconds"] if nr else float("nan")
-    print("| %d | %d | %s | %s | %s | %s | %s | %s / %s | %s | %s | %s | %s | **%.2f** | %.2f |" % (
-        lr["n"], lr["steps"], f(lr["t_end"]), "yes" if at_rest else "no (time cap)", f(lr["cpu"]),
-        f(lr["loop_wall"]), f(1e6 * lr["cpu"] / (lr["n"] * max(1, lr["steps"]))),
+    ratio_cpu = nr["cpu_seconds"] / lr["cpu"]
+    ratio_wall = nr["wall_seconds"] / lr["loop_wall"]
+    dphi = nr.get("phi", float("nan")) - lr.get("phi", float("nan"))
+    print("| %d | %d | %s | %s | %s | %s | %s | %s / %s | %s | %d | %s | %s | %s | %s%s | **%.2f** | %.2f | %s / %s; %s / %s |" % (
+        lr["n"], lr["steps"], f(lr["t_end"]), "yes" if at_rest else "no (time cap)", f(lr["loop_wall"]),
+        f(lr["cpu"]), f(1e6 * lr["cpu"] / (lr["n"] * max(1, lr["steps"]))),
         f(100 * lr["overlap_pair"] / rmin, "%.2f"), f(100 * lr["overlap_wall"] / rmin, "%.2f"),
-        f(lr.get("phi"), "%.3f"), f(nr.get("cpu_seconds")), f(nr.get("wall_seconds")), f(nr.get("phi"), "%.3f"),
-        ratio_cpu, ratio_wall))
-    if nr and abs(lr.get("phi", 0) - nr.get("phi", 1)) > 0.01:
-        print("\n(N = %d: the packing fractions differ by more than 0.01.)\n" % n)
-print("\nLIGGGHTS time step %s s = %s %% of the Rayleigh time %s s of the smallest grain (LIGGGHTS's own check: "
-      "%s %% of Rayleigh); LIGGGHTS CPU includes its overlap diagnostics; LIGGGHTS peak RSS: %s." % (
+        f(lr.get("phi"), "%.3f"), nr["steps"], f(nr["wall_seconds"]), f(nr["cpu_seconds"]), f(nr.get("phi"), "%.3f"),
+        f(dphi, "%+.3f"), "" if abs(dphi) <= 0.01 else " (more than 0.01)", ratio_wall, ratio_cpu,
+        f(nr.get("load_start"), "%.2f"), f(nr.get("load_end"), "%.2f"),
+        f(lr.get("liggghts_load_start"), "%.2f"), f(lr.get("liggghts_load_end"), "%.2f")))
+print("\nA ratio below 1 means libnscd is faster (the issue's aim, 5x faster, is a ratio <= 0.2). "
+      "LIGGGHTS time step %s s = %s %% of the Rayleigh time %s s of the smallest grain; LIGGGHTS's own check "
+      "(fix check/timestep/gran, largest value over the run): %s; LIGGGHTS CPU includes its set-up and overlap "
+      "diagnostics; LIGGGHTS peak RSS: %s." % (
           E["DEPOSIT_DT"], f(100 * float(E["DEPOSIT_DT"]) / float(E["DEPOSIT_TRAYLEIGH"]), "%.0f"),
-          E["DEPOSIT_TRAYLEIGH"], ", ".join(f(liggghts(n).get("rayleigh_pct"), "%.1f") for n in lsizes),
-          ", ".join("N=%d: %s KiB" % (n, f(liggghts(n).get("time_maxrss_kib"), "%.0f")) for n in lsizes)))
+          E["DEPOSIT_TRAYLEIGH"],
+          "; ".join("N=%d: %s of Rayleigh, %s of Hertz, displacement/skin %s, %d warnings" % (
+              n, f(liggghts(n).get("rayleigh_frac"), "%.3f"), f(liggghts(n).get("hertz_frac"), "%.3f"),
+              f(liggghts(n).get("skin_frac"), "%.3f"), liggghts(n).get("warnings", 0)) for n in lsizes if liggghts(n)),
+          ", ".join("N=%d: %s KiB" % (n, f(liggghts(n).get("time_maxrss_kib"), "%.0f")) for n in lsizes if liggghts(n))))

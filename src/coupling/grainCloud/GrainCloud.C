@@ -226,13 +226,17 @@ void Foam::GrainCloud<Dim>::readSettings()
     settings.alertDistance = solver.getOrDefault<scalar>("alertDistance", 0);
     const word acceleration
     (
-        solver.getOrDefault<word>("acceleration", "none")
+        solver.getOrDefault<word>("acceleration", "nesterov")
     );
     if (acceleration == "nesterov")
     {
         settings.solver.acceleration = nscd::SolverSettings::Acceleration::nesterov;
     }
-    else if (acceleration != "none")
+    else if (acceleration == "none")
+    {
+        settings.solver.acceleration = nscd::SolverSettings::Acceleration::none;
+    }
+    else
     {
         FatalIOErrorInFunction(solver)
             << "Entry 'acceleration': expected none or nesterov, found "

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "nscd/ContactProblem.hpp"
 
+#include "SolverInternal.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -86,7 +88,10 @@ inline void applyImpulse(SolverBody<Dim>& A, SolverBody<Dim>& B, const typename 
 
 }  // namespace
 
-template<int Dim> SolveReport solveNlgs(ContactProblem<Dim>& p, const SolverSettings& settings) {
+namespace {
+
+// releaseInputs: see detail::solveNlgsReleasingInputs
+template<int Dim> SolveReport solve(ContactProblem<Dim>& p, const SolverSettings& settings, bool releaseInputs) {
   using LocalVec = typename ContactProblem<Dim>::LocalVec;
   SolveReport report;
   const double omega = settings.relaxation;
@@ -95,7 +100,19 @@ template<int Dim> SolveReport solveNlgs(ContactProblem<Dim>& p, const SolverSett
   std::vector<SolverBody<Dim>> bodies(nBodies);
   for (int k = 0; k < nBodies; ++k)
     bodies[k] = SolverBody<Dim>{p.velocity[k], p.angularVelocity[k], p.invMass[k], p.invInertia[k]};
+  if (releaseInputs) {
+    std::vector<VecT<Dim>>().swap(p.velocity);
+    std::vector<AngVecT<Dim>>().swap(p.angularVelocity);
+    std::vector<double>().swap(p.invMass);
+    std::vector<double>().swap(p.invInertia);
+  }
+  std::vector<double> inverseW;
   auto copyBack = [&] {
+    std::vector<double>().swap(inverseW);  // before the velocities are re-allocated (peak memory)
+    if (releaseInputs) {
+      p.velocity.resize(nBodies);
+      p.angularVelocity.resize(nBodies);
+    }
     for (int k = 0; k < nBodies; ++k) {
       p.velocity[k] = bodies[k].v;
       p.angularVelocity[k] = bodies[k].w;
@@ -109,7 +126,7 @@ template<int Dim> SolveReport solveNlgs(ContactProblem<Dim>& p, const SolverSett
     return report;
   }
   // reciprocals once, so a local solve costs no division in the common case
-  std::vector<double> inverseW(2 * nContacts);
+  inverseW.resize(2 * static_cast<std::size_t>(nContacts));
   for (int k = 0; k < nContacts; ++k) {
     inverseW[2 * k] = 1.0 / p.contacts[k].wn;
     inverseW[2 * k + 1] = 1.0 / p.contacts[k].wt;
@@ -117,11 +134,16 @@ template<int Dim> SolveReport solveNlgs(ContactProblem<Dim>& p, const SolverSett
   report.converged = false;
   const bool nesterov = settings.acceleration == SolverSettings::Acceleration::nesterov;
   std::vector<LocalVec> previousImpulse;
-  std::vector<SolverBody<Dim>> previousBodies;
+  struct BodyVelocity {  // what Nesterov extrapolates: 48 instead of 64 B per body (3D)
+    VecT<Dim> v;
+    AngVecT<Dim> w;
+  };
+  std::vector<BodyVelocity> previousBodies;
   if (nesterov) {
     previousImpulse.resize(nContacts);
     for (int k = 0; k < nContacts; ++k) previousImpulse[k] = p.contacts[k].impulse;
-    previousBodies = bodies;
+    previousBodies.reserve(nBodies);
+    for (const auto& b : bodies) previousBodies.push_back(BodyVelocity{b.v, b.w});
   }
   double tNesterov = 1.0, previousChange = std::numeric_limits<double>::infinity();
   for (int iter = 1; iter <= settings.maxIterations; ++iter) {
@@ -217,6 +239,17 @@ template<int Dim> SolveReport solveNlgs(ContactProblem<Dim>& p, const SolverSett
   for (const auto& c : p.contacts) report.activeContacts += c.impulse[0] > 0.0;
   copyBack();
   return report;
+}
+
+}  // namespace
+
+template<int Dim> SolveReport solveNlgs(ContactProblem<Dim>& p, const SolverSettings& settings) {
+  return solve(p, settings, false);
+}
+
+template<int Dim>
+SolveReport detail::solveNlgsReleasingInputs(ContactProblem<Dim>& p, const SolverSettings& settings) {
+  return solve(p, settings, true);
 }
 
 // ---------------------------------------------------------------------------- dump / replay
@@ -369,6 +402,8 @@ template<int Dim> ContactProblem<Dim> readContactProblem(const std::string& path
 
 template SolveReport solveNlgs<2>(ContactProblem<2>&, const SolverSettings&);
 template SolveReport solveNlgs<3>(ContactProblem<3>&, const SolverSettings&);
+template SolveReport detail::solveNlgsReleasingInputs<2>(ContactProblem<2>&, const SolverSettings&);
+template SolveReport detail::solveNlgsReleasingInputs<3>(ContactProblem<3>&, const SolverSettings&);
 template void writeContactProblem<2>(const ContactProblem<2>&, const std::string&);
 template void writeContactProblem<3>(const ContactProblem<3>&, const std::string&);
 template ContactProblem<2> readContactProblem<2>(const std::string&);

@@ -57,12 +57,15 @@
 // originals start a BFS; a pair (original i, copy (j, s)) maps to
 // CandidatePair{i, j, s + k_i - k_j} (image w.r.t. the positions as given).
 //
-// Verlet cache: the set is built with threshold alert + skin and kept until some grain
-// moved more than skin/2 from its position at the last build (then every pair's gap
-// changed by at most skin), or n, a radius, alert or the box changed.
+// Verlet cache: the set is built with threshold alert + skin and kept until some grain's
+// displacement since the last build, relative to the centre of all displacements, exceeds
+// skin/2 (then every pair's gap changed by at most skin; detail::movedBeyondHalfSkin), or
+// n, a radius, alert or the box changed.
 // ---------------------------------------------------------------------------------------
 
 #include "nscd/NeighbourSearch.hpp"
+
+#include "VerletCriterion.hpp"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Regular_triangulation_2.h>
@@ -629,14 +632,7 @@ bool NeighbourSearch<Dim>::update(const Vec* positions, const double* radii, int
     Impl& m = *impl_;
     bool rebuild = !m.built || m.boxChanged || n != m.n || alert != m.alert;
     if (!rebuild && !std::equal(radii, radii + n, m.r0.begin())) rebuild = true;
-    if (!rebuild) {
-        const double lim2 = 0.25 * m.skin * m.skin;
-        for (int i = 0; i < n; ++i)
-            if ((positions[i] - m.x0[i]).squaredNorm() > lim2) {
-                rebuild = true;
-                break;
-            }
-    }
+    if (!rebuild) rebuild = detail::movedBeyondHalfSkin(positions, m.x0.data(), n, m.skin);
     if (!rebuild) return false;
     try {
         m.build(positions, radii, n, alert);

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "PairCandidates.hpp"
 
+#include "VerletCriterion.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -72,8 +74,7 @@ template<int Dim> const std::vector<GrainPair<Dim>>& PairCandidates<Dim>::candid
 #else
 
 // Brute-force Verlet list: all pairs within alert + skin (nearest periodic
-// image), rebuilt when a grain has moved more than skin / 2 or the alert in use
-// changes (alertToUse).
+// image), rebuilt when movedBeyondHalfSkin or the alert in use changes (alertToUse).
 // O(n^2) per rebuild: a stand-in until the CGAL search is in the build.
 template<int Dim> struct PairCandidates<Dim>::Impl {
   double skin;
@@ -101,8 +102,7 @@ template<int Dim> bool PairCandidates<Dim>::update(const Vec* x, const double* r
   Impl& m = *impl_;
   const double wanted = alertToUse(alert, m.alertInUse);
   bool rebuild = static_cast<int>(m.reference.size()) != n || wanted != m.alertInUse;
-  const double limit2 = 0.25 * m.skin * m.skin;
-  for (int k = 0; k < n && !rebuild; ++k) rebuild = (x[k] - m.reference[k]).squaredNorm() > limit2;
+  if (!rebuild) rebuild = movedBeyondHalfSkin(x, m.reference.data(), n, m.skin);
   if (!rebuild) return false;
 
   m.alertInUse = wanted;

@@ -2,20 +2,73 @@
 #include "nscd/System.hpp"
 
 #include "PairCandidates.hpp"
+#include "SolverInternal.hpp"
 #include "SpatialOrder.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <iomanip>
 #include <limits>
 #include <numeric>
 #include <sstream>
 #include <string>
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+#if defined(__linux__)
+#include <sys/mman.h>
+#include <unistd.h>
+#endif
+
 namespace nscd {
 
 namespace {
+
+// glibc keeps the pages of freed heap blocks resident, and after the first large
+// free it serves blocks of up to that size from the heap rather than by mmap. The
+// step's big buffers (contacts, triangulation, candidate pairs) are freed and
+// re-allocated every step in a changing order, so the holes they leave added
+// ~40 % to the peak resident memory of the dry-deposit benchmark (3D N = 1e4,
+// first 0.06 s: 1830 B per grain, 1310 with glibc's mmap threshold pinned).
+// So the pages of a big buffer of our own are handed back just before it is
+// freed (one madvise), and after a neighbour-list rebuild, whose triangulation
+// is freed inside CGAL in many blocks, glibc's own malloc_trim does it (a walk
+// over the heap's free blocks: too slow to run every step, ~10 % of a small
+// step, but rebuilds are rarer). Only for at least 128 KiB, glibc's initial mmap
+// threshold (what it would have mapped and unmapped anyway).
+constexpr std::size_t kReleaseThreshold = std::size_t(128) << 10;
+
+// The whole pages inside [data, data + bytes), minus a margin at both ends for
+// the allocator's own headers, become zero-fill-on-demand: the content is lost,
+// so this is for a buffer about to be freed.
+void releasePages(const void* data, std::size_t bytes) {
+#if defined(__linux__)
+  if (bytes < kReleaseThreshold) return;
+  const std::uintptr_t page = static_cast<std::uintptr_t>(sysconf(_SC_PAGESIZE));
+  const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(data) + 64 + page - 1) & ~(page - 1);
+  const std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(data) + bytes - 64) & ~(page - 1);
+  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_DONTNEED);
+#else
+  (void)data;
+  (void)bytes;
+#endif
+}
+
+template<class T> void freeVector(std::vector<T>& v) {
+  releasePages(v.data(), v.capacity() * sizeof(T));
+  std::vector<T>().swap(v);
+}
+
+void releaseFreedHeapPages(std::size_t freedBytes) {
+#if defined(__GLIBC__)
+  if (freedBytes >= kReleaseThreshold) malloc_trim(0);
+#else
+  (void)freedBytes;
+#endif
+}
 
 using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
@@ -205,8 +258,8 @@ template<int Dim> StepReport System<Dim>::step(double h) {
   }
   // The last step's contacts go now, before the neighbour search may build its
   // triangulation: the two never need to coexist (peak memory).
-  std::vector<Contact>().swap(problem_.contacts);
-  std::vector<int>().swap(problemExtra_);
+  freeVector(problem_.contacts);
+  freeVector(problemExtra_);
   std::vector<int>().swap(problemStableIds_);
   // free velocities (implicit Euler drag) and effective inverse masses; exact
   // capacity (grains + walls), since growing by push_back would double it
@@ -281,6 +334,8 @@ template<int Dim> StepReport System<Dim>::step(double h) {
   }
   if (n > 0)
     report.neighbourListRebuilt = pairSearch_->update(grains_.position.data(), grains_.radius.data(), n, alert);
+  // a rebuild has freed its triangulation and work arrays, ~500 B per grain (3D)
+  if (report.neighbourListRebuilt) releaseFreedHeapPages(static_cast<std::size_t>(n) * (Dim == 3 ? 500 : 200));
 
   const Vec period = periodicity_.hi - periodicity_.lo;
   // Candidates within the alert distance. Grain pairs keep only their indices (12
@@ -448,8 +503,11 @@ template<int Dim> StepReport System<Dim>::step(double h) {
       add(f.a, f.b, f.element, f.gap, f.normal);
     }
   }
-  std::vector<GrainCandidate>().swap(grainFound);
-  std::vector<WallCandidate>().swap(wallFound);
+  freeVector(grainFound);
+  freeVector(wallFound);
+  // The warm-start memory has been read; it is rebuilt from the solution at the
+  // end of the step, so it need not sit beside the solver's arrays (peak memory).
+  freeVector(memory_);
   if (settings_.recordContactProblem) {
     recordedProblem_ = problem_;
     haveRecordedProblem_ = true;
@@ -459,7 +517,7 @@ template<int Dim> StepReport System<Dim>::step(double h) {
 
   // ------------------------------------------------------------------ solve
   t0 = Clock::now();
-  const SolveReport solve = solveNlgs(problem_, settings_.solver);
+  const SolveReport solve = detail::solveNlgsReleasingInputs(problem_, settings_.solver);
   report.iterations = solve.iterations;
   report.residual = solve.residual;
   report.converged = solve.converged;
@@ -517,13 +575,12 @@ template<int Dim> StepReport System<Dim>::step(double h) {
     grains_.angularVelocity[k] = problem_.angularVelocity[k];
   }
   walls_.advance(h);
+  freeVector(gapEnd);
+  freeVector(correction);
 
-  // warm-start memory for the next step, rebuilt in place (the old one is no
-  // longer needed), at its exact size
+  // warm-start memory for the next step, at its exact size
   std::size_t nActive = 0;
   for (const Contact& c : problem_.contacts) nActive += c.impulse[0] > 0.0;
-  memory_.clear();
-  if (memory_.capacity() > nActive + nActive / 4 + 16) memory_.shrink_to_fit();
   memory_.reserve(nActive);
   for (int ic = 0; ic < nContacts; ++ic) {
     const Contact& c = problem_.contacts[ic];

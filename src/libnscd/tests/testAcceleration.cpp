@@ -20,6 +20,7 @@ template<int Dim> nscd::ContactProblem<Dim> pileProblem() {
   using Vec = nscd::VecT<Dim>;
   nscd::System<Dim> sys;
   sys.settings().solver.tolerance = 1e-6;
+  sys.settings().solver.acceleration = Acceleration::none;  // the scene, independent of the default
   const int mat = sys.addMaterial(2500.0);
   sys.setContactLaw(mat, mat, 0.4, 0.0);
   const int nx = Dim == 3 ? 4 : 8, layers = Dim == 3 ? 6 : 12;

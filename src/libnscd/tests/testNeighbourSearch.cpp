@@ -305,9 +305,10 @@ nscd::NeighbourSearchStats checkConfig(const std::vector<Vec<D>>& x0, const std:
         EXPECT_TRUE(containsAll<D>(ns.candidates(), refMoved));
     }
     if (n == 0) return st;
-    // one grain beyond skin/2: rebuild, complete again
+    // one grain beyond skin/2 of both references (0 and the centre of the displacements,
+    // which lie within 0.499 skin): rebuild, complete again
     x[n / 2] = x0[n / 2];
-    x[n / 2][0] += 0.501 * skin;
+    x[n / 2][0] += 1.01 * skin;
     EXPECT_TRUE(ns.update(x.data(), r.data(), n, alert));
     EXPECT_EQ(ns.nRebuilds(), 2);
     auto refMoved = useBrute ? bruteForcePairs<D>(x.data(), r.data(), n, alert, box)
@@ -755,21 +756,33 @@ TEST(NeighbourSearchVerlet, RebuildTriggers) {
     EXPECT_TRUE(ns.update(x.data(), r.data(), n, alert));
     EXPECT_FALSE(ns.update(x.data(), r.data(), n, alert));  // nothing moved
     EXPECT_EQ(ns.nRebuilds(), 1);
-    // exactly skin/2 along an axis is not "more than skin/2"
+    // One grain moving alone by s is s/2 from the centre of the displacements (the
+    // others stay at 0): exactly skin along an axis is not "more than skin/2" from it.
     auto y = x;
-    y[3][1] += 0.5 * skin * (1.0 - 1e-12);
+    y[3][1] += skin * (1.0 - 1e-12);
     EXPECT_FALSE(ns.update(y.data(), r.data(), n, alert));
-    y[3][1] = x[3][1] + 0.5 * skin * 1.001;
+    y[3][1] = x[3][1] + skin * 1.001;
     EXPECT_TRUE(ns.update(y.data(), r.data(), n, alert));
     EXPECT_EQ(ns.nRebuilds(), 2);
     // displacement is measured from the last build, not the last call
     auto z = y;
-    for (int s = 0; s < 5; ++s) {
-        z[7][0] += 0.15 * skin;  // 0.15, 0.30, 0.45 (no rebuild), 0.60 (rebuild)
+    for (int s = 0; s < 8; ++s) {
+        z[7][0] += 0.15 * skin;  // 0.15 ... 0.90 (no rebuild), 1.05 (rebuild)
         const bool rebuilt = ns.update(z.data(), r.data(), n, alert);
-        EXPECT_EQ(rebuilt, s == 3) << "step " << s;
+        EXPECT_EQ(rebuilt, s == 6) << "step " << s;
     }
     EXPECT_EQ(ns.nRebuilds(), 3);
+    // two grains moving apart, each by 0.3 skin: the centre stays at 0, no rebuild;
+    // each by 0.51 skin: the pair's gap may have changed by more than skin, rebuild
+    auto u = z;
+    u[1][2] += 0.3 * skin;
+    u[2][2] -= 0.3 * skin;
+    EXPECT_FALSE(ns.update(u.data(), r.data(), n, alert));
+    u[1][2] = z[1][2] + 0.51 * skin;
+    u[2][2] = z[2][2] - 0.51 * skin;
+    EXPECT_TRUE(ns.update(u.data(), r.data(), n, alert));
+    EXPECT_EQ(ns.nRebuilds(), 4);
+    z = u;
     // radii change, alert change, n change, box change
     auto r2 = r;
     r2[0] *= 1.01;
@@ -779,7 +792,7 @@ TEST(NeighbourSearchVerlet, RebuildTriggers) {
     EXPECT_FALSE(ns.update(z.data(), r2.data(), n - 1, 2 * alert));
     ns.setPeriodicBox(makeBox<3>(7u, L));
     EXPECT_TRUE(ns.update(z.data(), r2.data(), n - 1, 2 * alert));
-    EXPECT_EQ(ns.nRebuilds(), 7);
+    EXPECT_EQ(ns.nRebuilds(), 8);
     auto ref = bruteForcePairs<3>(z.data(), r2.data(), n - 1, 2 * alert, makeBox<3>(7u, L));
     EXPECT_TRUE(containsAll<3>(ns.candidates(), ref));
     // the user re-wraps a grain across the periodic face: positions jump by L -> rebuild, and
@@ -789,6 +802,35 @@ TEST(NeighbourSearchVerlet, RebuildTriggers) {
     EXPECT_TRUE(ns.update(w.data(), r2.data(), n - 1, 2 * alert));
     auto refw = bruteForcePairs<3>(w.data(), r2.data(), n - 1, 2 * alert, makeBox<3>(7u, L));
     EXPECT_TRUE(containsAll<3>(ns.candidates(), refw));
+}
+
+TEST(NeighbourSearchVerlet, CloudMovingAsAWholeKeepsItsList) {
+    // a periodic cloud translating by 20 skins (positions as given, not wrapped) with a
+    // random relative motion: one build while the relative motion stays small, and the
+    // cached set complete at every step
+    std::mt19937_64 rng(10);
+    std::normal_distribution<double> N01(0.0, 1.0);
+    std::vector<Vec<3>> x;
+    std::vector<double> r;
+    double L;
+    rsa<3>(600, 0.1, 0.3, 0.4, true, rng, x, r, L);
+    const int n = static_cast<int>(x.size());
+    const auto box = makeBox<3>(5u, L);  // periodic along x and z
+    const double skin = 0.05, alert = 0.01;
+    NeighbourSearch<3> ns(skin);
+    ns.setPeriodicBox(box);
+    const Vec<3> drift(0.3 * skin, -0.2 * skin, 0.4 * skin);  // 0.54 skin per step
+    for (int step = 0; step < 40; ++step) {
+        for (auto& p : x) p += drift + 1e-4 * skin * Vec<3>(N01(rng), N01(rng), N01(rng));
+        ns.update(x.data(), r.data(), n, alert);
+        const auto ref = bruteForcePairs<3>(x.data(), r.data(), n, alert, box);
+        ASSERT_TRUE(containsAll<3>(ns.candidates(), ref)) << "step " << step;
+    }
+    EXPECT_EQ(ns.nRebuilds(), 1);  // the plain Verlet test would have rebuilt at every step
+    // relative motion beyond the skin still rebuilds
+    x[11] += Vec<3>(1.01 * skin, 0.0, 0.0);
+    EXPECT_TRUE(ns.update(x.data(), r.data(), n, alert));
+    EXPECT_TRUE(containsAll<3>(ns.candidates(), bruteForcePairs<3>(x.data(), r.data(), n, alert, box)));
 }
 
 TEST(NeighbourSearchVerlet, CacheStaysCompleteAlongATrajectory) {

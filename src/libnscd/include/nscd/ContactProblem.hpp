@@ -35,9 +35,11 @@ struct SolverSettings {
   // local solves exact Coulomb (Y may leave the cone, the sweep's output never
   // does), and the residual is the same measure taken on that sweep, so both
   // methods stop at the same criterion. Costs two extra vectors (impulses,
-  // body velocities) and ~20 % per sweep.
+  // body velocities) and ~20 % per sweep. The default: it halves the sweeps of
+  // the dry deposits (benchmarks/dryDeposit/solver.md) and costs 10-20 % on
+  // problems that converge in a few sweeps.
   enum class Acceleration { none, nesterov };
-  Acceleration acceleration = Acceleration::none;
+  Acceleration acceleration = Acceleration::nesterov;
 };
 
 struct SolveReport {
