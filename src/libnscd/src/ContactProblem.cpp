@@ -148,7 +148,8 @@ template<int Dim> SolveReport solve(ContactProblem<Dim>& p, const SolverSettings
   double tNesterov = 1.0, previousChange = std::numeric_limits<double>::infinity();
   for (int iter = 1; iter <= settings.maxIterations; ++iter) {
     double changeNorm = 0.0, impulseNorm = 0.0;
-    bool statusChanged = false;
+    double largestStatusChange = 0.0;  // weighted change of a contact that opened or closed
+    int closed = 0;
     for (int k = 0; k < nContacts; ++k) {
       auto& c = p.contacts[k];
       const bool frictional = c.friction > 0.0;
@@ -180,7 +181,8 @@ template<int Dim> SolveReport solve(ContactProblem<Dim>& p, const SolverSettings
       }
       if (omega != 1.0) local = omega * local + (1.0 - omega) * c.impulse;
       const LocalVec dP = local - c.impulse;
-      statusChanged = statusChanged || ((local[0] > 0.0) != (c.impulse[0] > 0.0));
+      const bool statusChanges = (local[0] > 0.0) != (c.impulse[0] > 0.0);
+      closed += local[0] > 0.0;
       // While layers land, most contacts are open (within the alert distance but
       // apart at the end of the step) and stay at P = 0 sweep after sweep; leaving
       // their bodies alone then saves ~15 % of a sweep (dry deposit, 78 % open), and
@@ -195,9 +197,14 @@ template<int Dim> SolveReport solve(ContactProblem<Dim>& p, const SolverSettings
       }
       changeNorm += change;
       impulseNorm += size;
+      if (statusChanges) largestStatusChange = std::max(largestStatusChange, change);
     }
     report.iterations = iter;
     report.residual = impulseNorm > 0.0 ? std::sqrt(changeNorm / impulseNorm) : (changeNorm > 0.0 ? 1.0 : 0.0);
+    // the guard (SolverSettings): a contact that opened or closed by more than the
+    // tolerance of a typical closed contact's impulse
+    const double typicalSize = impulseNorm / std::max(1, closed);
+    const bool statusChanged = largestStatusChange > settings.tolerance * settings.tolerance * typicalSize;
     if (report.residual <= settings.tolerance && !statusChanged) {
       report.converged = true;
       break;

@@ -20,9 +20,15 @@ struct SolverSettings {
   // units of neither force nor velocity (so one tolerance fits every scene), the
   // W weighting makes light and heavy grains count by the velocity error they
   // cause, and it is the quadratic measure LMGC90 uses for NLGS.
-  // Guard for new contacts: a sweep in which any contact changed status
-  // (open <-> closed) never counts as converged, since a newly closed contact has
-  // not yet propagated its impulse to its neighbours.
+  // Guard for new contacts: a sweep in which a contact changed status (open <->
+  // closed) does not count as converged, since a newly closed contact has not yet
+  // propagated its impulse to its neighbours, unless that contact's own change
+  // is within the tolerance of a typical closed contact's impulse,
+  //   dP_c^T W_c dP_c <= tolerance^2 sum_c P_c^T W_c P_c / (closed contacts).
+  // Why the exception: in a hyperstatic packing (a lattice on a plate) the
+  // impulses are not unique and redundant contacts flicker between 0 and
+  // impulses 1e-20 of the others; such a flicker once held a converged solve
+  // (residual 5e-17) at the sweep cap.
   double tolerance = 1e-10;
   int maxIterations = 10000;
   double relaxation = 1.0;  // omega in (0, 2): P <- omega P_local + (1 - omega) P_old
