@@ -125,6 +125,8 @@ template<int Dim> SolveReport solve(ContactProblem<Dim>& p, const SolverSettings
     copyBack();
     return report;
   }
+  constexpr unsigned char kCyclesBeforeLock = 3;  // see the local solve
+  std::vector<unsigned char> openedWithImpulse(nContacts, 0);
   // reciprocals once, so a local solve costs no division in the common case
   inverseW.resize(2 * static_cast<std::size_t>(nContacts));
   for (int k = 0; k < nContacts; ++k) {
@@ -163,7 +165,15 @@ template<int Dim> SolveReport solve(ContactProblem<Dim>& p, const SolverSettings
       for (int d = 1; d < Dim; ++d) uFree[d] -= c.wt * c.impulse[d];
 
       LocalVec local = LocalVec::Zero();
-      if (c.gapAtTheta + p.hTheta * uFree[0] <= 0.0) {
+      // The predicted-gap test is discontinuous in the other contacts' impulses, and
+      // NLGS can cycle on it: in a 3D deposit (N = 1e5) a grain between a neighbour
+      // and the floor 3 um away switched the two contacts on and off in turn, every
+      // sweep, up to the sweep cap, in 5 of 60 steps. So a contact that the test has
+      // opened kCyclesBeforeLock times while it carried an impulse keeps the
+      // Signorini law for the rest of the solve (its impulse can still go to zero).
+      const bool predictedClosed = c.gapAtTheta + p.hTheta * uFree[0] <= 0.0;
+      if (!predictedClosed && c.impulse[0] > 0.0 && openedWithImpulse[k] < kCyclesBeforeLock) ++openedWithImpulse[k];
+      if (predictedClosed || openedWithImpulse[k] >= kCyclesBeforeLock) {
         // W is diag(wn, wt, wt): the normal part decouples, then Coulomb in closed form
         local[0] = std::max(0.0, (c.targetNormalVelocity - uFree[0]) * inverseW[2 * k]);
         if (frictional && local[0] > 0.0) {

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The NLGS stopping test (SolverSettings) on hyperstatic packings: every step of
-// a lattice at rest converges, and the lattice stays at rest to the tolerance.
+// NLGS convergence. A problem on which the sweeps cycled (the predicted-gap test
+// switching two contacts on and off in turn) converges. The stopping test
+// (SolverSettings) on hyperstatic packings: every step of a lattice at rest
+// converges, and the lattice stays at rest to the tolerance.
 // (The coupled packed bed of tests/coupling/packedBed is the case in which a
 // redundant contact flickering at 1e-20 of the others' impulses held a converged
 // solve at the sweep cap before the guard's exception; this dry lattice does not
@@ -10,6 +12,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 
 namespace {
 
@@ -63,5 +67,38 @@ template<int Dim> void checkHyperstaticLattice() {
 
 TEST(Convergence, HyperstaticLatticeConverges2D) { checkHyperstaticLattice<2>(); }
 TEST(Convergence, HyperstaticLatticeConverges3D) { checkHyperstaticLattice<3>(); }
+
+// Two grains between five frozen bodies, cut out of a dry deposit: one grain sits
+// on a neighbour and 3.2 um above another; plain NLGS (before the lock in
+// solveNlgs) switched those two contacts on and off every sweep, the residual
+// stayed at 0.74 for 10^4 sweeps. Now: the solution, to 1e-10, with the law.
+TEST(Convergence, CyclingContactsSettle) {
+  using Acceleration = nscd::SolverSettings::Acceleration;
+  const auto problem = nscd::readContactProblem<3>(NSCD_TEST_DATA_DIR "/nlgsCycle3d.txt");
+  for (const Acceleration acceleration : {Acceleration::none, Acceleration::nesterov}) {
+    auto p = problem;
+    nscd::SolverSettings settings;
+    settings.tolerance = 1e-10;
+    settings.maxIterations = 20000;
+    settings.acceleration = acceleration;
+    const nscd::SolveReport report = nscd::solveNlgs(p, settings);
+    EXPECT_TRUE(report.converged) << report.iterations << " sweeps, residual " << report.residual;
+    int closed = 0;
+    for (const auto& c : p.contacts) {
+      const double un = (p.velocity[c.b] - p.velocity[c.a]).dot(c.normal);  // rotation adds no normal part
+      ASSERT_GE(c.impulse[0], 0.0);
+      EXPECT_LE(std::hypot(c.impulse[1], c.impulse[2]), c.friction * c.impulse[0] * (1.0 + 1e-12));
+      if (c.impulse[0] > 0.0) {
+        ++closed;
+        EXPECT_NEAR(un, c.targetNormalVelocity, 1e-9);  // m/s; g h = 1e-2
+      } else {
+        EXPECT_GE(c.gapAtTheta + p.hTheta * un, -1e-12);  // open: no penetration at the end of the step
+      }
+    }
+    EXPECT_EQ(closed, 3);
+    std::printf("cycle problem, %s: %d sweeps\n", acceleration == Acceleration::none ? "plain" : "Nesterov",
+                report.iterations);
+  }
+}
 
 }  // namespace

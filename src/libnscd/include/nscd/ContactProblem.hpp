@@ -92,6 +92,11 @@ template<int Dim> struct ContactProblem {
   //  open     if gapAtTheta + hTheta u_n(P_n = 0) > 0   (predicted gap positive): P = 0
   //  otherwise 0 <= P_n  _|_  u_n - targetNormalVelocity >= 0      (Signorini + Newton)
   //           and Coulomb: |P_t| <= mu P_n, sticking (u_t = 0) or sliding against u_t.
+  //  solveNlgs breaks cycles of that test: a contact that it opened three times
+  //  while it carried an impulse keeps the Signorini law for the rest of the
+  //  solve, so at the solution such a contact may be closed although its
+  //  predicted gap with P_n = 0 is positive (the test is discontinuous in the
+  //  other contacts' impulses; without the lock sweeps could cycle to the cap).
   // solveNlgs first adds the warm-start impulses to the free velocities, then sweeps.
 };
 
