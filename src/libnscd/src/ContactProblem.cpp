@@ -148,12 +148,23 @@ template<int Dim> SolveReport solve(ContactProblem<Dim>& p, const SolverSettings
     for (const auto& b : bodies) previousBodies.push_back(BodyVelocity{b.v, b.w});
   }
   double tNesterov = 1.0, previousChange = std::numeric_limits<double>::infinity();
+  double beta = 0.0;                 // Nesterov's factor of the last extrapolation
+  bool extrapolateImpulses = false;  // the impulses' step is pending (see the sweep)
   for (int iter = 1; iter <= settings.maxIterations; ++iter) {
     double changeNorm = 0.0, impulseNorm = 0.0;
     double largestStatusChange = 0.0;  // weighted change of a contact that opened or closed
     int closed = 0;
     for (int k = 0; k < nContacts; ++k) {
       auto& c = p.contacts[k];
+      if (extrapolateImpulses) {
+        // Nesterov's step for this contact's impulse, taken here rather than in a
+        // pass of its own after the last sweep: the local solve reads no other
+        // contact's impulse, so the arithmetic is the same, and the contacts are
+        // streamed through the cache once per sweep instead of twice.
+        const LocalVec current = c.impulse;
+        c.impulse = current + beta * (current - previousImpulse[k]);
+        previousImpulse[k] = current;
+      }
       const bool frictional = c.friction > 0.0;
       SolverBody<Dim>& A = bodies[c.a];
       SolverBody<Dim>& B = bodies[c.b];
@@ -220,7 +231,7 @@ template<int Dim> SolveReport solve(ContactProblem<Dim>& p, const SolverSettings
       break;
     }
     if (nesterov) {
-      double beta = 0.0;
+      beta = 0.0;
       if (changeNorm > previousChange) {
         tNesterov = 1.0;  // restart
       } else {
@@ -229,11 +240,7 @@ template<int Dim> SolveReport solve(ContactProblem<Dim>& p, const SolverSettings
         tNesterov = tNext;
       }
       previousChange = changeNorm;
-      for (int k = 0; k < nContacts; ++k) {
-        const LocalVec current = p.contacts[k].impulse;
-        p.contacts[k].impulse = current + beta * (current - previousImpulse[k]);
-        previousImpulse[k] = current;
-      }
+      extrapolateImpulses = true;  // with this beta, in the next sweep
       for (int k = 0; k < nBodies; ++k) {
         SolverBody<Dim>& b = bodies[k];
         const VecT<Dim> v = b.v;
@@ -246,8 +253,8 @@ template<int Dim> SolveReport solve(ContactProblem<Dim>& p, const SolverSettings
     }
   }
   if (nesterov && !report.converged) {
-    // the last sweep's output, not the extrapolated point
-    for (int k = 0; k < nContacts; ++k) p.contacts[k].impulse = previousImpulse[k];
+    // the last sweep's output, not the extrapolated point (the impulses are still
+    // that output: their step is taken in the next sweep)
     for (int k = 0; k < nBodies; ++k) {
       bodies[k].v = previousBodies[k].v;
       bodies[k].w = previousBodies[k].w;
