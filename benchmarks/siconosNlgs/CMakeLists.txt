@@ -17,6 +17,10 @@ set(NSCD_LIBNSCD "$ENV{NSCD_LIBNSCD}" CACHE PATH "libnscd install prefix")
 if(NOT NSCD_LIBNSCD)
   message(FATAL_ERROR "NSCD_LIBNSCD is not set: source etc/bashrc or pass -DNSCD_LIBNSCD=<prefix>")
 endif()
+# Found anew at every configure: cached results would keep the headers and library of
+# the prefix a build directory was first configured with when NSCD_LIBNSCD changes.
+unset(NSCD_INCLUDE_DIR CACHE)
+unset(NSCD_LIBRARY CACHE)
 find_path(NSCD_INCLUDE_DIR nscd/System.hpp PATHS "${NSCD_LIBNSCD}/include" NO_DEFAULT_PATH REQUIRED)
 find_library(NSCD_LIBRARY nscd PATHS "${NSCD_LIBNSCD}/lib" NO_DEFAULT_PATH REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
