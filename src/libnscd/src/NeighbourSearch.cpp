@@ -57,10 +57,10 @@
 // originals start a BFS; a pair (original i, copy (j, s)) maps to
 // CandidatePair{i, j, s + k_i - k_j} (image w.r.t. the positions as given).
 //
-// Verlet cache: the set is built with threshold alert + skin and kept until some grain's
-// displacement since the last build, relative to the centre of all displacements, exceeds
-// skin/2 (then every pair's gap changed by at most skin; detail::movedBeyondHalfSkin), or
-// n, a radius, alert or the box changed.
+// Verlet cache: the set is built with threshold alert + skin and kept while all grains'
+// displacements since the last build lie within skin/2 of a common reference, zero or the
+// centre of their bounding box (then every pair's gap changed by at most skin;
+// detail::movedBeyondHalfSkin), and n, the radii, alert and the box are unchanged.
 // ---------------------------------------------------------------------------------------
 
 #include "nscd/NeighbourSearch.hpp"

@@ -9,10 +9,11 @@
 // completed by a bounded breadth-first walk on the filtered edges from each grain's
 // power-cell "anchor", which is provably complete (argument in NeighbourSearch.cpp) and
 // costs well under the triangulation build.  The set is
-// built with threshold (alert + skin) and cached; it is rebuilt only when some grain has
-// moved more than skin/2 since the last build relative to the centre of all grains'
-// displacements (a Verlet list that a cloud moving as a whole keeps), or when n, the
-// radii, the alert distance or the periodic box changed.  CGAL is hidden behind a pimpl.
+// built with threshold (alert + skin) and cached; it is rebuilt only when the grains'
+// displacements since the last build do not all lie within skin/2 of zero, nor within
+// skin/2 of the centre of their bounding box (a Verlet list that a cloud moving as a whole
+// keeps), or when n, the radii, the alert distance or the periodic box changed.  CGAL is
+// hidden behind a pimpl.
 #ifndef NSCD_NEIGHBOURSEARCH_HPP
 #define NSCD_NEIGHBOURSEARCH_HPP
 
@@ -79,10 +80,11 @@ public:
     void setPeriodicBox(const PeriodicBox<Dim>&);
 
     // positions/radii of n grains; alert >= 0.  Afterwards every pair with
-    // gap (dist - ri - rj) <= alert is in candidates().  Rebuilds only when some grain moved
-    // more than skin/2 since the last build, measured from the centre of the bounding box of
-    // all displacements (or n/radii/alert/box changed); returns true if rebuilt.  Positions on periodic axes may lie outside [lo, hi); they are wrapped
-    // internally and the image shifts refer to the positions as given.
+    // gap (dist - ri - rj) <= alert is in candidates().  Rebuilds only when the
+    // displacements since the last build leave skin/2 of both zero and their bounding box's
+    // centre (or n/radii/alert/box changed); returns true if rebuilt.  Positions on periodic
+    // axes may lie outside [lo, hi); they are wrapped internally and the image shifts refer
+    // to the positions as given.
     // Throws std::invalid_argument for n < 0, negative alert, negative/non-finite radius,
     // non-finite position, or a periodic period too small for the search (see .cpp).
     bool update(const Vec* positions, const double* radii, int n, double alert);
