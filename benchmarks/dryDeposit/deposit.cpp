@@ -75,9 +75,9 @@ struct Options {
   unsigned seed = 1;
   std::string init, out, phiFile, start, dump, replay;
   std::vector<long> dumpSteps;  // --dump-step K (repeatable): write step K's contact problem to DUMP.K
-  std::string accel = "nesterov";
+  std::string accel;  // --accel none|nesterov: SolverSettings::acceleration (empty: the library's default)
   double refTol = 1e-10;    // --ref-tol: tolerance of the --replay reference solution
-  int refMaxIter = 200000;  // --ref-max-iter: its sweep cap   // --accel none|nesterov: SolverSettings::acceleration
+  int refMaxIter = 200000;  // --ref-max-iter: its sweep cap
   bool initOnly = false;
   bool trace = false;  // one line per step on stderr
   double window = 0.0; // > 0: also report the cost of the steps up to this physical time
@@ -375,7 +375,7 @@ template<int Dim> int run(const Options& o, const Geometry& g, const std::vector
   settings.solver.tolerance = o.tol;
   settings.solver.maxIterations = o.maxIter;
   if (!o.start.empty()) settings.overlapTolerance = 1e-2;
-  settings.solver.acceleration = acceleration(o.accel);
+  if (!o.accel.empty()) settings.solver.acceleration = acceleration(o.accel);
   nscd::System<Dim> sys(settings);
   const int glass = sys.addMaterial(kDensity);
   sys.setContactLaw(glass, glass, o.mu, 0.0);

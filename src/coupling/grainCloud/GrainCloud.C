@@ -224,23 +224,26 @@ void Foam::GrainCloud<Dim>::readSettings()
     settings.theta = solver.getOrDefault<scalar>("theta", 0.5);
     settings.solver.relaxation = solver.getOrDefault<scalar>("relaxation", 1);
     settings.alertDistance = solver.getOrDefault<scalar>("alertDistance", 0);
-    const word acceleration
-    (
-        solver.getOrDefault<word>("acceleration", "nesterov")
-    );
-    if (acceleration == "nesterov")
+    // acceleration: absent means libnscd's default (SolverSettings)
+    if (solver.found("acceleration"))
     {
-        settings.solver.acceleration = nscd::SolverSettings::Acceleration::nesterov;
-    }
-    else if (acceleration == "none")
-    {
-        settings.solver.acceleration = nscd::SolverSettings::Acceleration::none;
-    }
-    else
-    {
-        FatalIOErrorInFunction(solver)
-            << "Entry 'acceleration': expected none or nesterov, found "
-            << acceleration << exit(FatalIOError);
+        const word acceleration(solver.get<word>("acceleration"));
+        if (acceleration == "nesterov")
+        {
+            settings.solver.acceleration =
+                nscd::SolverSettings::Acceleration::nesterov;
+        }
+        else if (acceleration == "none")
+        {
+            settings.solver.acceleration =
+                nscd::SolverSettings::Acceleration::none;
+        }
+        else
+        {
+            FatalIOErrorInFunction(solver)
+                << "Entry 'acceleration': expected none or nesterov, found "
+                << acceleration << exit(FatalIOError);
+        }
     }
     if
     (

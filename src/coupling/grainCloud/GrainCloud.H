@@ -34,9 +34,10 @@ Description
             theta           0.5;    // optional, Moreau-Jean theta
             relaxation      1;      // optional
             alertDistance   0;      // optional [m]; 0: libnscd's choice
-            acceleration    nesterov; // optional: nesterov (default: NLGS
-                                    // with Nesterov extrapolation and
-                                    // restart) or none (plain NLGS); see
+            acceleration    nesterov; // optional: nesterov (NLGS with
+                                    // Nesterov extrapolation and restart)
+                                    // or none (plain NLGS); default:
+                                    // libnscd's (nesterov); see
                                     // benchmarks/dryDeposit/solver.md
         }
         maxGrainDisplacement 0.1;   // per grain sub-step, in smallest radii
