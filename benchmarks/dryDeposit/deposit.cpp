@@ -24,6 +24,8 @@
 //       also writes the contact problem of step K to PREFIX.K (writeLastContactProblem).
 //   deposit ... --accel none
 //       SolverSettings::acceleration (default nesterov, the library's; none: plain NLGS).
+//   deposit ... --sweep forward|backward|symmetric
+//       SolverSettings::sweepOrder (default: the library's).
 //   deposit --dim 3 --replay FILE [--tol 1e-4] [--max-iter N] [--ref-tol 1e-10] [--ref-max-iter N]
 //       solves a dumped problem with plain and Nesterov-accelerated NLGS to --tol
 //       (3 interleaved rounds, median CPU) and compares both with a reference solution.
@@ -76,6 +78,7 @@ struct Options {
   std::string init, out, phiFile, start, dump, replay;
   std::vector<long> dumpSteps;  // --dump-step K (repeatable): write step K's contact problem to DUMP.K
   std::string accel;  // --accel none|nesterov: SolverSettings::acceleration (empty: the library's default)
+  std::string sweep;  // --sweep forward|backward|symmetric: SolverSettings::sweepOrder (empty: the library's)
   double refTol = 1e-10;    // --ref-tol: tolerance of the --replay reference solution
   int refMaxIter = 200000;  // --ref-max-iter: its sweep cap
   bool initOnly = false;
@@ -255,6 +258,13 @@ nscd::SolverSettings::Acceleration acceleration(const std::string& name) {
   throw std::runtime_error("unknown --accel '" + name + "' (none, nesterov)");
 }
 
+nscd::SolverSettings::SweepOrder sweepOrder(const std::string& name) {
+  if (name == "forward") return nscd::SolverSettings::SweepOrder::forward;
+  if (name == "backward") return nscd::SolverSettings::SweepOrder::backward;
+  if (name == "symmetric") return nscd::SolverSettings::SweepOrder::symmetric;
+  throw std::runtime_error("unknown --sweep '" + name + "' (forward, backward, symmetric)");
+}
+
 // --replay: solve a dumped problem with plain and accelerated NLGS to the same
 // tolerance, interleaved rounds, median times; then one plain sweep on each
 // solution as a common check of how converged it is.
@@ -376,6 +386,7 @@ template<int Dim> int run(const Options& o, const Geometry& g, const std::vector
   settings.solver.maxIterations = o.maxIter;
   if (!o.start.empty()) settings.overlapTolerance = 1e-2;
   if (!o.accel.empty()) settings.solver.acceleration = acceleration(o.accel);
+  if (!o.sweep.empty()) settings.solver.sweepOrder = sweepOrder(o.sweep);
   nscd::System<Dim> sys(settings);
   const int glass = sys.addMaterial(kDensity);
   sys.setContactLaw(glass, glass, o.mu, 0.0);
@@ -531,6 +542,7 @@ Options parse(int argc, char** argv) {
     else if (a == "--dump-step") o.dumpSteps.push_back(std::stol(next()));
     else if (a == "--replay") o.replay = next();
     else if (a == "--accel") o.accel = next();
+    else if (a == "--sweep") o.sweep = next();
     else if (a == "--ref-tol") o.refTol = std::stod(next());
     else if (a == "--ref-max-iter") o.refMaxIter = std::stoi(next());
     else if (a == "--init-only") o.initOnly = true;

@@ -154,7 +154,10 @@ template<int Dim> SolveReport solve(ContactProblem<Dim>& p, const SolverSettings
     double changeNorm = 0.0, impulseNorm = 0.0;
     double largestStatusChange = 0.0;  // weighted change of a contact that opened or closed
     int closed = 0;
-    for (int k = 0; k < nContacts; ++k) {
+    const bool backward = settings.sweepOrder == SolverSettings::SweepOrder::backward ||
+                          (settings.sweepOrder == SolverSettings::SweepOrder::symmetric && iter % 2 == 0);
+    for (int visit = 0; visit < nContacts; ++visit) {
+      const int k = backward ? nContacts - 1 - visit : visit;
       auto& c = p.contacts[k];
       if (extrapolateImpulses) {
         // Nesterov's step for this contact's impulse, taken here rather than in a

@@ -3,7 +3,8 @@
 // on a frictional pile in a box it converges to a solution that satisfies the
 // contact law (Signorini-Newton, Coulomb cone, sliding against the slip), in 2D
 // with the same end-of-step velocities as plain NLGS; on a tower at rest it gives
-// the static impulses k m g h.
+// the static impulses k m g h. Every sweep order (SolverSettings::sweepOrder)
+// converges to a solution of the contact law.
 #include "nscdTestUtil.hpp"
 
 #include <gtest/gtest.h>
@@ -144,6 +145,48 @@ template<int Dim> void checkTower() {
 }
 
 TEST(Acceleration, Tower3D) { checkTower<3>(); }
+
+// Every sweep order converges on the pile to a solution of the contact law, and
+// the orders really differ (one sweep from the same warm start gives other
+// impulses). Their motions are not compared: the 2D pile's problem has more than
+// one solution as well (the backward sweeps end on one 0.24 m/s away from the
+// forward one, both satisfying the law); forward and symmetric end together.
+template<int Dim> void checkSweepOrders() {
+  using Order = nscd::SolverSettings::SweepOrder;
+  const nscd::ContactProblem<Dim> problem = pileProblem<Dim>();
+  nscd::ContactProblem<Dim> forward = problem;
+  nscd::SolverSettings settings;
+  settings.tolerance = 1e-12;
+  settings.maxIterations = 200000;
+  ASSERT_TRUE(nscd::solveNlgs(forward, settings).converged);
+  for (const Order order : {Order::backward, Order::symmetric}) {
+    const char* name = order == Order::backward ? "backward" : "symmetric";
+    nscd::SolverSettings s = settings;
+    s.sweepOrder = order;
+    nscd::ContactProblem<Dim> p = problem, oneSweepForward = problem, oneSweep = problem;
+    const nscd::SolveReport report = nscd::solveNlgs(p, s);
+    ASSERT_TRUE(report.converged) << name;
+    checkContactLaw<Dim>(p, name);
+    nscd::SolverSettings one = s;
+    one.maxIterations = 1;
+    nscd::solveNlgs(oneSweep, one);
+    one.sweepOrder = Order::forward;
+    nscd::solveNlgs(oneSweepForward, one);
+    double firstSweepDifference = 0.0;
+    for (std::size_t k = 0; k < problem.contacts.size(); ++k)
+      firstSweepDifference =
+          std::max(firstSweepDifference, (oneSweep.contacts[k].impulse - oneSweepForward.contacts[k].impulse).norm());
+    if (order == Order::backward) EXPECT_GT(firstSweepDifference, 0.0) << "the backward sweep is not a forward one";
+    double worst = 0.0;
+    for (std::size_t k = 0; k < p.velocity.size(); ++k)
+      worst = std::max(worst, (p.velocity[k] - forward.velocity[k]).norm());
+    std::printf("pile %dD, %s sweeps: %d sweeps to 1e-12, max |v - v_forward| = %.2e m/s\n", Dim, name,
+                report.iterations, worst);
+  }
+}
+
+TEST(SweepOrder, PileSolvedInEveryOrder2D) { checkSweepOrders<2>(); }
+TEST(SweepOrder, PileSolvedInEveryOrder3D) { checkSweepOrders<3>(); }
 TEST(Acceleration, Tower2D) { checkTower<2>(); }
 
 }  // namespace

@@ -46,6 +46,12 @@ struct SolverSettings {
   // problems that converge in a few sweeps.
   enum class Acceleration { none, nesterov };
   Acceleration acceleration = Acceleration::nesterov;
+  // Order in which a sweep visits the contacts (stored in the grains' spatial
+  // order). A Gauss-Seidel sweep carries information along its own direction in
+  // one sweep but against it only one neighbour per sweep; symmetric alternates
+  // forward and backward sweeps, so both directions are covered every two sweeps.
+  enum class SweepOrder { forward, backward, symmetric };
+  SweepOrder sweepOrder = SweepOrder::forward;
 };
 
 struct SolveReport {
