@@ -419,6 +419,7 @@ template<int Dim> int run(const Options& o, const Geometry& g, const std::vector
   const double tMinRest = o.start.empty() ? std::sqrt(2.0 * top / kGravity) : 1e30;
 
   long steps = 0, iterations = 0, notConverged = 0, projected = 0, rebuilds = 0, contactSum = 0;
+  double contactUpdates = 0;  // sum over steps of sweeps x contacts
   int maxIterations = 0, maxContacts = 0;
   double tDet = 0, tAsm = 0, tSol = 0, tUpd = 0, maxPen = 0, maxPenTime = 0, maxSpeed = 0, maxSpeedSeen = 0;
   bool atRest = false;
@@ -440,6 +441,7 @@ template<int Dim> int run(const Options& o, const Geometry& g, const std::vector
     projected += r.projectionIterations > 0;
     rebuilds += r.neighbourListRebuilt;
     contactSum += r.contacts;
+    contactUpdates += double(r.iterations) * r.contacts;
     maxContacts = std::max(maxContacts, r.contacts);
     tDet += r.timeDetection;
     tAsm += r.timeAssembly;
@@ -474,6 +476,15 @@ template<int Dim> int run(const Options& o, const Geometry& g, const std::vector
   const double loopCpuSeconds = cpuSeconds() - cpu0;
   const long rss1 = maxRssKiB();
 
+  // How well the last step's contact solve holds the bed: the upward impulse the
+  // walls gave the grains over the weight's impulse m g h (1 for a bed at rest and
+  // a converged solve; what is missing went into the grains' downward velocity,
+  // which the at-rest test only bounds by vrest).
+  double support = 0.0, weightImpulse = 0.0;
+  for (const auto& c : sys.contacts())
+    if (c.wall >= 0) support -= c.globalImpulse[Dim - 1];  // globalImpulse: on the wall
+  for (int id = 0; id < sys.numGrains(); ++id) weightImpulse += sys.mass(id) * kGravity * o.h;
+
   // final positions, by stable id (= lattice order)
   std::vector<std::vector<double>> out(g.n);
   for (int id = 0; id < sys.numGrains(); ++id) {
@@ -500,7 +511,8 @@ template<int Dim> int run(const Options& o, const Geometry& g, const std::vector
               double(contactSum) / steps, maxContacts, last.activeContacts, last.contacts);
   std::printf("share_detection %.4f\nshare_assembly %.4f\nshare_solve %.4f\nshare_update %.4f\n", tDet / stepTotal,
               tAsm / stepTotal, tSol / stepTotal, tUpd / stepTotal);
-  std::printf("ns_per_contact_sweep %.4g\n", 1e9 * tSol / std::max(1.0, double(iterations) * contactSum / steps));
+  // solve time per contact update (the solve stage's set-up included)
+  std::printf("ns_per_contact_update %.4g\n", 1e9 * tSol / std::max(1.0, contactUpdates));
   std::printf("max_interpenetration_m %.4g\nmax_interpenetration_over_rmin %.4g\nmax_interpenetration_time %.4g\n",
               maxPen, maxPen / kRadiusMin, maxPenTime);
   std::printf("rss_baseline_kib %ld\nrss_peak_kib %ld\nbytes_per_grain %.1f\n", rss0, rss1,
@@ -513,6 +525,7 @@ template<int Dim> int run(const Options& o, const Geometry& g, const std::vector
                 1e6 * windowCpu / (double(windowSteps) * g.n), double(windowIterations) / windowSteps,
                 windowDet / windowTotal);
   std::printf("phi %.4f\nphi_surface_m %.5g\nphi_region_height_m %.5g\n", p.fraction, p.surface, p.regionHeight);
+  std::printf("final_wall_support_over_weight %.4f\n", support / weightImpulse);
   return 0;
 }
 

@@ -2,8 +2,8 @@
 """Writes results.md (to stdout) from the logs of benchmarks/dryDeposit/run."""
 import os
 import platform
-import re
-import subprocess
+
+from depositLogs import f, liggghts_run, nscd_run, cpu_model, sh
 
 E = os.environ
 runs = E["DEPOSIT_RUNS"]
@@ -11,80 +11,12 @@ sizes = [int(s) for s in E["DEPOSIT_SIZES"].split()]
 lsizes = [int(s) for s in E["DEPOSIT_LSIZES"].split()]
 
 
-def keyvalues(path):
-    out = {}
-    if not os.path.exists(path):
-        return out
-    for line in open(path):
-        parts = line.split()
-        if len(parts) == 2:
-            try:
-                out[parts[0]] = float(parts[1])
-            except ValueError:
-                out[parts[0]] = parts[1]
-    return out
-
-
 def nscd(dim, n):
-    r = keyvalues(os.path.join(runs, "nscd%dd_%d.log" % (dim, n)))
-    if r:
-        r.update(keyvalues(os.path.join(runs, "nscd%dd_%d.load" % (dim, n))))
-    return r
+    return nscd_run(runs, "nscd%dd_%d" % (dim, n))
 
 
 def liggghts(n):
-    d = os.path.join(runs, "liggghts3d_%d" % n)
-    r = keyvalues(os.path.join(d, "time.txt"))
-    if not r:
-        return r
-    r.update(keyvalues(os.path.join(d, "phi.txt")))
-    geo = keyvalues(os.path.join(d, "geometry.txt"))
-    r["n"] = geo.get("n", n)
-    log = open(os.path.join(d, "log.liggghts")).read()
-    screen = open(os.path.join(d, "stdout.txt")).read()
-    r["loop_wall"] = sum(float(x) for x in re.findall(r"Loop time of ([0-9.eE+-]+) on", log))
-    # thermo lines: step atoms ke vmax f_ts[1] f_ts[2] f_ts[3]
-    thermo = [[float(x) for x in line.split()] for line in log.splitlines()
-              if re.match(r"^\s+\d+\s+\d+(\s+[-+0-9.eE]+){5}\s*$", line)]
-    r["steps"] = int(max(t[0] for t in thermo)) if thermo else 0
-    r["rayleigh_frac"] = max((t[4] for t in thermo), default=float("nan"))
-    r["hertz_frac"] = max((t[5] for t in thermo), default=float("nan"))
-    r["skin_frac"] = max((t[6] for t in thermo), default=float("nan"))
-    m = re.search(r"^AT_REST time ([0-9.eE+-]+) vmax ([0-9.eE+-]+)", log, re.M)
-    r["t_end"], r["vmax_end"] = (float(m.group(1)), float(m.group(2))) if m else (float("nan"), float("nan"))
-    r["warnings"] = len(re.findall(r"^WARNING", screen, re.M))
-    r.update({"liggghts_" + k: v for k, v in keyvalues(os.path.join(d, "load.txt")).items()})
-    pair = wall = 0.0
-    for line in open(os.path.join(d, "overlap.txt")):
-        if line.startswith("#"):
-            continue
-        v = [float(x) for x in line.split()[1:]]
-        pair = max(pair, v[0])
-        wall = max([wall] + v[1:])
-    r["overlap_pair"], r["overlap_wall"] = pair, wall
-    r["cpu"] = r["time_cpu_user"] + r["time_cpu_sys"]
-    return r
-
-
-def f(x, fmt="%.3g"):
-    try:
-        return fmt % x
-    except TypeError:
-        return "n/a"
-
-
-def cpu_model():
-    for line in open("/proc/cpuinfo"):
-        if line.startswith("model name"):
-            return line.split(":", 1)[1].strip()
-    return platform.processor()
-
-
-def sh(cmd):
-    try:
-        return subprocess.run(cmd, shell=True, capture_output=True, text=True).stdout.strip()
-    except OSError:
-        return ""
+    return liggghts_run(os.path.join(runs, "liggghts3d_%d" % n), n)
 
 
 project = E["DEPOSIT_PROJECT"]
