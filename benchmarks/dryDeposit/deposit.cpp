@@ -315,7 +315,7 @@ template<int Dim> int replay(const Options& o) {
     for (const auto& c : p.contacts) {
       Vec u = p.velocity[c.b] - p.velocity[c.a];
       if constexpr (Dim == 2)
-        u -= (c.leverB * p.angularVelocity[c.b] + c.leverA * p.angularVelocity[c.a]) * c.tangent1;
+        u -= (c.leverB * p.angularVelocity[c.b] + c.leverA * p.angularVelocity[c.a]) * c.tangents()[0];
       else
         u -= (c.leverB * p.angularVelocity[c.b] + c.leverA * p.angularVelocity[c.a]).cross(c.normal);
       const double un = u.dot(c.normal);

@@ -14,18 +14,6 @@
 
 namespace nscd {
 
-template<> std::array<Eigen::Vector2d, 1> tangentBasis<2>(const Eigen::Vector2d& n) {
-  return {Eigen::Vector2d(-n.y(), n.x())};
-}
-
-template<> std::array<Eigen::Vector3d, 2> tangentBasis<3>(const Eigen::Vector3d& n) {
-  const double sign = std::copysign(1.0, n.z());
-  const double a = -1.0 / (sign + n.z());
-  const double b = n.x() * n.y() * a;
-  const Eigen::Vector3d t1(1.0 + sign * n.x() * n.x() * a, sign * b, -sign * n.x());
-  return {t1, n.cross(t1)};
-}
-
 namespace {
 
 // Solver-side copy of a body: everything one contact update touches on one body
@@ -410,10 +398,13 @@ template<int Dim> ContactProblem<Dim> readContactProblem(const std::string& path
     if (c.a < 0 || c.a >= nBodies || c.b < 0 || c.b >= nBodies)
       throw InputError("contact problem file: contact " + std::to_string(k) + " refers to an unknown body");
     c.normal = getVec<Vec>(in);
-    // the file lists every tangent (format 1); the second one (3D) is n x t1 by construction
-    std::array<Vec, Dim - 1> tangent;
-    for (auto& t : tangent) t = getVec<Vec>(in);
-    c.tangent1 = tangent[0];
+    // the file lists the tangents (format 1); the solver uses tangentBasis(normal),
+    // which is what every writer of this format has used
+    const std::array<Vec, Dim - 1> basis = tangentBasis<Dim>(c.normal);
+    for (int d = 0; d < Dim - 1; ++d)
+      if ((getVec<Vec>(in) - basis[d]).norm() > 1e-12)
+        throw InputError("contact problem file '" + path + "': the tangents of contact " + std::to_string(k) +
+                         " are not tangentBasis(normal)");
     c.leverA = in.real();
     c.leverB = in.real();
     c.wn = in.real();

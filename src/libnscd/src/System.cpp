@@ -459,8 +459,7 @@ template<int Dim> StepReport System<Dim>::step(double h) {
     c.a = a;
     c.b = b;
     c.normal = normal;
-    const std::array<Vec, Dim - 1> tangent = tangentBasis<Dim>(normal);
-    c.tangent1 = tangent[0];
+    const std::array<Vec, Dim - 1> tangent = c.tangents();
     c.leverA = grains_.radius[a];
     c.leverB = wall ? 0.0 : grains_.radius[b];
     c.wn = problem_.invMass[a] + problem_.invMass[b];

@@ -57,7 +57,7 @@ template<int Dim> void checkContactLaw(const nscd::ContactProblem<Dim>& p, const
   int sticking = 0, sliding = 0;
   for (const auto& c : p.contacts) {
     Vec u = p.velocity[c.b] - p.velocity[c.a];
-    if constexpr (Dim == 2) u -= (c.leverB * p.angularVelocity[c.b] + c.leverA * p.angularVelocity[c.a]) * c.tangent1;
+    if constexpr (Dim == 2) u -= (c.leverB * p.angularVelocity[c.b] + c.leverA * p.angularVelocity[c.a]) * c.tangents()[0];
     else u -= (c.leverB * p.angularVelocity[c.b] + c.leverA * p.angularVelocity[c.a]).cross(c.normal);
     const double un = u.dot(c.normal);
     const Vec ut = u - un * c.normal;

@@ -93,7 +93,7 @@ template<int Dim> void checkContactLaw() {
       const Vec dv = p.velocity[c.b] - p.velocity[c.a];
       Vec u = dv;
       if constexpr (Dim == 2) {
-        const Vec t = c.tangent1;
+        const Vec t = c.tangents()[0];
         u -= (c.leverB * p.angularVelocity[c.b] + c.leverA * p.angularVelocity[c.a]) * t;
       } else {
         u -= (c.leverB * p.angularVelocity[c.b] + c.leverA * p.angularVelocity[c.a]).cross(c.normal);

@@ -7,6 +7,7 @@
 #include "nscd/Core.hpp"
 
 #include <array>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -61,28 +62,42 @@ struct SolveReport {
   int activeContacts = 0;  // contacts with a non-zero normal impulse
 };
 
+// Orthonormal tangent basis of a unit normal (Duff et al. 2017, "Building an
+// orthonormal basis, revisited", JCGT 6(1)).
+template<int Dim> std::array<VecT<Dim>, Dim - 1> tangentBasis(const VecT<Dim>& normal);
+
+template<> inline std::array<Eigen::Vector2d, 1> tangentBasis<2>(const Eigen::Vector2d& n) {
+  return {Eigen::Vector2d(-n.y(), n.x())};
+}
+
+template<> inline std::array<Eigen::Vector3d, 2> tangentBasis<3>(const Eigen::Vector3d& n) {
+  const double sign = std::copysign(1.0, n.z());
+  const double a = -1.0 / (sign + n.z());
+  const double b = n.x() * n.y() * a;
+  const Eigen::Vector3d t1(1.0 + sign * n.x() * n.x() * a, sign * b, -sign * n.x());
+  return {t1, n.cross(t1)};
+}
+
 template<int Dim> struct ContactProblem {
   using Vec = VecT<Dim>;
   using AngVec = AngVecT<Dim>;
   using LocalVec = Eigen::Matrix<double, Dim, 1>;  // (normal, tangent[, tangent2])
 
+  // The vectors first and the ints last: no padding around the 16-byte aligned
+  // 2D vectors (96 B in 2D, 112 B in 3D).
   struct Contact {
-    int a = 0, b = 0;  // body indices; the normal points from a to b
-    Vec normal = Vec::Zero();
-    Vec tangent1 = Vec::Zero();          // first tangent; with tangents() an orthonormal basis
+    Vec normal = Vec::Zero();            // unit, from a to b; the tangents are tangentBasis(normal)
+    LocalVec impulse = LocalVec::Zero(); // in: warm start; out: solution
     double leverA = 0.0, leverB = 0.0;   // centre-to-contact distances (0 for walls)
     double wn = 0.0, wt = 0.0;           // Delassus block diag(wn, wt, wt)
     double friction = 0.0;
     double targetNormalVelocity = 0.0;   // -e u_n^- (Newton restitution)
     double gapAtTheta = 0.0;             // g^n + h (1 - theta) u_n^-
-    LocalVec impulse = LocalVec::Zero(); // in: warm start; out: solution
+    int a = 0, b = 0;                    // body indices
 
-    // Orthonormal tangent basis; 3D: t2 = n x t1, computed rather than stored
-    // (24 B less per contact, and exactly the value tangentBasis gives).
-    std::array<Vec, Dim - 1> tangents() const {
-      if constexpr (Dim == 2) return {tangent1};
-      else return {tangent1, normal.cross(tangent1)};
-    }
+    // The orthonormal tangent basis, computed rather than stored: 16 B (2D) or
+    // 48 B (3D) less per contact, for a few flops and (3D) one division per use.
+    std::array<Vec, Dim - 1> tangents() const { return tangentBasis<Dim>(normal); }
   };
 
   // Bodies: grains first, then one body per wall. For fixed grains and walls
@@ -112,8 +127,5 @@ template<int Dim> SolveReport solveNlgs(ContactProblem<Dim>& problem, const Solv
 template<int Dim> void writeContactProblem(const ContactProblem<Dim>& problem, const std::string& path);
 template<int Dim> ContactProblem<Dim> readContactProblem(const std::string& path);
 
-// Orthonormal tangent basis of a unit normal (Duff et al. 2017, "Building an
-// orthonormal basis, revisited", JCGT 6(1)).
-template<int Dim> std::array<VecT<Dim>, Dim - 1> tangentBasis(const VecT<Dim>& normal);
 
 }  // namespace nscd
