@@ -1,12 +1,16 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // A frictional contact problem dumped to a file and replayed gives bit-identical
-// impulses and velocities; the dump itself round-trips exactly.
+// impulses and velocities; the dump itself round-trips exactly; a file the solver
+// cannot represent is refused.
 #include "nscdTestUtil.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <fstream>
+#include <iterator>
 #include <random>
+#include <string>
 
 namespace {
 
@@ -69,3 +73,44 @@ TEST(DumpReplay, MissingFileRaises) {
 }
 
 }  // namespace
+
+// The solver recomputes the tangents from the normal; a file whose tangents are
+// another basis cannot be represented and is refused (rather than solved in a
+// silently different frame).
+TEST(DumpReplay, ForeignTangentsRaise) {
+  nscd::ContactProblem<3> p;
+  p.hTheta = 5e-4;
+  p.velocity = {Eigen::Vector3d(0, 0, -1e-2), Eigen::Vector3d::Zero()};
+  p.angularVelocity = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  p.invMass = {1.0, 0.0};
+  p.invInertia = {1.0, 0.0};
+  nscd::ContactProblem<3>::Contact c;
+  c.a = 0;
+  c.b = 1;
+  c.normal = Eigen::Vector3d(0, 0, -1);
+  c.wn = c.wt = 1.0;
+  c.friction = 0.5;
+  p.contacts.push_back(c);
+  const std::string path = ::testing::TempDir() + "nscd_tangents.txt";
+  nscd::writeContactProblem(p, path);
+  EXPECT_NO_THROW(nscd::readContactProblem<3>(path));
+  // swap the two tangents of the contact line: still orthonormal, but not tangentBasis(n)
+  std::ifstream in(path);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::array<Eigen::Vector3d, 2> t = nscd::tangentBasis<3>(c.normal);
+  auto hex = [](const Eigen::Vector3d& v) {
+    std::string s;
+    char buffer[64];
+    for (int d = 0; d < 3; ++d) {
+      std::snprintf(buffer, sizeof buffer, " %a", v[d]);
+      s += buffer;
+    }
+    return s;
+  };
+  const std::size_t at = text.find(hex(t[0]) + hex(t[1]));
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, hex(t[0]).size() + hex(t[1]).size(), hex(t[1]) + hex(t[0]));
+  std::ofstream(path) << text;
+  EXPECT_THROW(nscd::readContactProblem<3>(path), nscd::InputError);
+  std::remove(path.c_str());
+}
