@@ -159,12 +159,11 @@ template<int Dim> SolveReport solve(ContactProblem<Dim>& p, const SolverSettings
       const bool frictional = c.friction > 0.0;
       SolverBody<Dim>& A = bodies[c.a];
       SolverBody<Dim>& B = bodies[c.b];
-      const std::array<VecT<Dim>, Dim - 1> tangent = c.tangents();
-      const LocalVec u = relativeVelocity(A, B, c, tangent, frictional);
-      // velocity this contact would see without its own impulse
-      LocalVec uFree = u;
+      // velocity this contact would see without its own impulse; the normal part
+      // first: an open contact without a tangential impulse needs nothing else
+      // (no tangent basis, no spin), and while layers land most contacts are open
+      LocalVec uFree = relativeVelocity(A, B, c, {}, false);
       uFree[0] -= c.wn * c.impulse[0];
-      for (int d = 1; d < Dim; ++d) uFree[d] -= c.wt * c.impulse[d];
 
       LocalVec local = LocalVec::Zero();
       // The predicted-gap test is discontinuous in the other contacts' impulses, and
@@ -175,20 +174,27 @@ template<int Dim> SolveReport solve(ContactProblem<Dim>& p, const SolverSettings
       // Signorini law for the rest of the solve (its impulse can still go to zero).
       const bool predictedClosed = c.gapAtTheta + p.hTheta * uFree[0] <= 0.0;
       if (!predictedClosed && c.impulse[0] > 0.0 && openedWithImpulse[k] < kCyclesBeforeLock) ++openedWithImpulse[k];
-      if (predictedClosed || openedWithImpulse[k] >= kCyclesBeforeLock) {
-        // W is diag(wn, wt, wt): the normal part decouples, then Coulomb in closed form
-        local[0] = std::max(0.0, (c.targetNormalVelocity - uFree[0]) * inverseW[2 * k]);
-        if (frictional && local[0] > 0.0) {
-          double tangentNorm2 = 0.0;
-          for (int d = 1; d < Dim; ++d) {
-            local[d] = -uFree[d] * inverseW[2 * k + 1];  // sticking trial
-            tangentNorm2 += local[d] * local[d];
-          }
-          const double limit = c.friction * local[0];
-          if (tangentNorm2 > limit * limit) {
-            const double scale = limit / std::sqrt(tangentNorm2);  // slide against u_t
-            for (int d = 1; d < Dim; ++d) local[d] *= scale;
-          }
+      const bool signorini = predictedClosed || openedWithImpulse[k] >= kCyclesBeforeLock;
+      // W is diag(wn, wt, wt): the normal part decouples, then Coulomb in closed form
+      if (signorini) local[0] = std::max(0.0, (c.targetNormalVelocity - uFree[0]) * inverseW[2 * k]);
+      bool tangential = frictional && local[0] > 0.0;
+      for (int d = 1; d < Dim; ++d) tangential = tangential || c.impulse[d] != 0.0;
+      std::array<VecT<Dim>, Dim - 1> tangent;
+      if (tangential) {
+        tangent = c.tangents();
+        const LocalVec u = relativeVelocity(A, B, c, tangent, true);
+        for (int d = 1; d < Dim; ++d) uFree[d] = u[d] - c.wt * c.impulse[d];
+      }
+      if (frictional && local[0] > 0.0) {
+        double tangentNorm2 = 0.0;
+        for (int d = 1; d < Dim; ++d) {
+          local[d] = -uFree[d] * inverseW[2 * k + 1];  // sticking trial
+          tangentNorm2 += local[d] * local[d];
+        }
+        const double limit = c.friction * local[0];
+        if (tangentNorm2 > limit * limit) {
+          const double scale = limit / std::sqrt(tangentNorm2);  // slide against u_t
+          for (int d = 1; d < Dim; ++d) local[d] *= scale;
         }
       }
       if (omega != 1.0) local = omega * local + (1.0 - omega) * c.impulse;
@@ -199,7 +205,7 @@ template<int Dim> SolveReport solve(ContactProblem<Dim>& p, const SolverSettings
       // apart at the end of the step) and stay at P = 0 sweep after sweep; leaving
       // their bodies alone then saves ~15 % of a sweep (dry deposit, 78 % open), and
       // the result is the same since only a zero would have been added.
-      if ((dP.array() != 0.0).any()) applyImpulse(A, B, c, tangent, dP, frictional);
+      if ((dP.array() != 0.0).any()) applyImpulse(A, B, c, tangent, dP, tangential);
       c.impulse = local;
 
       double change = c.wn * dP[0] * dP[0], size = c.wn * local[0] * local[0];
