@@ -143,12 +143,21 @@ template<int Dim> SolveReport solve(ContactProblem<Dim>& p, const SolverSettings
     VecT<Dim> v;
     AngVecT<Dim> w;
   };
+  // Only the movable bodies that some contact touches change during the solve, so
+  // only they are extrapolated: while the first layers land, most grains of a
+  // deposit have no contact, and a pass over all bodies every sweep cost more than
+  // the contacts' updates.
+  std::vector<int> movedBodies;
   std::vector<BodyVelocity> previousBodies;
   if (nesterov) {
     previousImpulse.resize(nContacts);
     for (int k = 0; k < nContacts; ++k) previousImpulse[k] = p.contacts[k].impulse;
-    previousBodies.reserve(nBodies);
-    for (const auto& b : bodies) previousBodies.push_back(BodyVelocity{b.v, b.w});
+    std::vector<unsigned char> touched(nBodies, 0);
+    for (const auto& c : p.contacts) touched[c.a] = touched[c.b] = 1;
+    for (int k = 0; k < nBodies; ++k)
+      if (touched[k] && (bodies[k].invMass > 0.0 || bodies[k].invInertia > 0.0)) movedBodies.push_back(k);
+    previousBodies.reserve(movedBodies.size());
+    for (int k : movedBodies) previousBodies.push_back(BodyVelocity{bodies[k].v, bodies[k].w});
   }
   double tNesterov = 1.0, previousChange = std::numeric_limits<double>::infinity();
   double beta = 0.0;                 // Nesterov's factor of the last extrapolation
@@ -253,23 +262,23 @@ template<int Dim> SolveReport solve(ContactProblem<Dim>& p, const SolverSettings
       }
       previousChange = changeNorm;
       extrapolateImpulses = true;  // with this beta, in the next sweep
-      for (int k = 0; k < nBodies; ++k) {
-        SolverBody<Dim>& b = bodies[k];
+      for (std::size_t m = 0; m < movedBodies.size(); ++m) {
+        SolverBody<Dim>& b = bodies[movedBodies[m]];
         const VecT<Dim> v = b.v;
         const AngVecT<Dim> w = b.w;
-        b.v = v + beta * (v - previousBodies[k].v);
-        b.w = w + beta * (w - previousBodies[k].w);
-        previousBodies[k].v = v;
-        previousBodies[k].w = w;
+        b.v = v + beta * (v - previousBodies[m].v);
+        b.w = w + beta * (w - previousBodies[m].w);
+        previousBodies[m].v = v;
+        previousBodies[m].w = w;
       }
     }
   }
   if (nesterov && !report.converged) {
     // the last sweep's output, not the extrapolated point (the impulses are still
     // that output: their step is taken in the next sweep)
-    for (int k = 0; k < nBodies; ++k) {
-      bodies[k].v = previousBodies[k].v;
-      bodies[k].w = previousBodies[k].w;
+    for (std::size_t m = 0; m < movedBodies.size(); ++m) {
+      bodies[movedBodies[m]].v = previousBodies[m].v;
+      bodies[movedBodies[m]].w = previousBodies[m].w;
     }
   }
   for (const auto& c : p.contacts) report.activeContacts += c.impulse[0] > 0.0;
