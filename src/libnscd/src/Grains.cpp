@@ -12,6 +12,7 @@ template<> double grainInertia<3>(double m, double r) { return 0.4 * m * r * r; 
 
 namespace {
 template<class T> void permuteArray(std::vector<T>& a, const std::vector<int>& order) {
+  if (a.empty()) return;  // an optional array not in use
   std::vector<T> out;
   out.reserve(a.size());
   for (int k : order) out.push_back(a[k]);

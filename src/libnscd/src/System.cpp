@@ -163,10 +163,14 @@ int System<Dim>::addGrain(const Vec& position, double radius, int material, cons
   grains_.material.push_back(material);
   grains_.fixed.push_back(fixed ? 1 : 0);
   grains_.stableId.push_back(id);
-  grains_.externalForce.push_back(Vec::Zero());
-  grains_.externalTorque.push_back(DimTraits<Dim>::zeroAngular());
-  grains_.dragCoefficient.push_back(0.0);
-  grains_.fluidVelocity.push_back(Vec::Zero());
+  if (!grains_.externalForce.empty()) {
+    grains_.externalForce.push_back(Vec::Zero());
+    grains_.externalTorque.push_back(DimTraits<Dim>::zeroAngular());
+  }
+  if (!grains_.dragCoefficient.empty()) {
+    grains_.dragCoefficient.push_back(0.0);
+    grains_.fluidVelocity.push_back(Vec::Zero());
+  }
   indexOfId_.push_back(grains_.size() - 1);
   uncheckedGrains_ = true;
   orderVersion_ = ++versionCounter_;
@@ -212,6 +216,10 @@ template<int Dim> void System<Dim>::setExternalForce(int id, const Vec& force, c
   if (!force.allFinite()) throw InputError(grainName(id) + ": external force is not finite");
   if (!finiteAngular<Dim>(torque)) throw InputError(grainName(id) + ": external torque is not finite");
   const int k = indexOfId_[id];
+  if (grains_.externalForce.empty()) {
+    grains_.externalForce.assign(grains_.size(), Vec::Zero());
+    grains_.externalTorque.assign(grains_.size(), DimTraits<Dim>::zeroAngular());
+  }
   grains_.externalForce[k] = force;
   grains_.externalTorque[k] = torque;
 }
@@ -222,6 +230,10 @@ template<int Dim> void System<Dim>::setDrag(int id, double beta, const Vec& flui
     throw InputError(grainName(id) + ": drag coefficient must be finite and >= 0, got " + std::to_string(beta));
   if (!fluidVelocity.allFinite()) throw InputError(grainName(id) + ": fluid velocity is not finite");
   const int k = indexOfId_[id];
+  if (grains_.dragCoefficient.empty()) {
+    grains_.dragCoefficient.assign(grains_.size(), 0.0);
+    grains_.fluidVelocity.assign(grains_.size(), Vec::Zero());
+  }
   grains_.dragCoefficient[k] = beta;
   grains_.fluidVelocity[k] = fluidVelocity;
 }
@@ -274,28 +286,24 @@ template<int Dim> StepReport System<Dim>::step(double h) {
     std::vector<Vec>().swap(problem_.velocity);
     problem_.velocity.reserve(nBodies);
   }
-  if (problem_.angularVelocity.capacity() != nBodies) {
-    std::vector<AngVec>().swap(problem_.angularVelocity);
-    problem_.angularVelocity.reserve(nBodies);
-  }
   problem_.velocity.resize(n);
-  problem_.angularVelocity.resize(n);
   problem_.invMass.resize(n);
   problem_.invInertia.resize(n);
   double maxSpeed = 0.0;
   Vec velocityLo = Vec::Constant(std::numeric_limits<double>::max()), velocityHi = -velocityLo;
+  const bool forced = !grains_.externalForce.empty(), dragged = !grains_.dragCoefficient.empty();
+  const Vec zero = Vec::Zero();
   for (int k = 0; k < n; ++k) {
     if (grains_.fixed[k]) {
       problem_.velocity[k] = grains_.velocity[k];
-      problem_.angularVelocity[k] = grains_.angularVelocity[k];
       problem_.invMass[k] = problem_.invInertia[k] = 0.0;
     } else {
-      const double m = grains_.mass[k], beta = grains_.dragCoefficient[k];
+      // absent arrays read as zeros, in the same expression (same bits)
+      const double m = grains_.mass[k], beta = dragged ? grains_.dragCoefficient[k] : 0.0;
+      const Vec& force = forced ? grains_.externalForce[k] : zero;
+      const Vec& fluidVelocity = dragged ? grains_.fluidVelocity[k] : zero;
       const double effectiveMass = m + h * beta;
-      problem_.velocity[k] = (m * grains_.velocity[k] +
-                              h * (grains_.externalForce[k] + m * gravity_ + beta * grains_.fluidVelocity[k])) /
-                             effectiveMass;
-      problem_.angularVelocity[k] = grains_.angularVelocity[k] + (h / grains_.inertia[k]) * grains_.externalTorque[k];
+      problem_.velocity[k] = (m * grains_.velocity[k] + h * (force + m * gravity_ + beta * fluidVelocity)) / effectiveMass;
       problem_.invMass[k] = 1.0 / effectiveMass;
       problem_.invInertia[k] = 1.0 / grains_.inertia[k];
     }
@@ -434,7 +442,6 @@ template<int Dim> StepReport System<Dim>::step(double h) {
   const int nWalls = walls_.size();
   for (int w = 0; w < nWalls; ++w) {
     problem_.velocity.push_back(walls_.velocity(w));
-    problem_.angularVelocity.push_back(DimTraits<Dim>::zeroAngular());
     problem_.invMass.push_back(0.0);
     problem_.invInertia.push_back(0.0);
   }
@@ -507,6 +514,19 @@ template<int Dim> StepReport System<Dim>::step(double h) {
   // The warm-start memory has been read; it is rebuilt from the solution at the
   // end of the step, so it need not sit beside the solver's arrays (peak memory).
   freeVector(memory_);
+  // Free angular velocities, in the grains' own array: it goes to the solver and
+  // comes back with the end-of-step values, so no copy of it sits beside the
+  // solver's bodies (24 B per grain in 3D). Nothing from here to the update throws
+  // an InputError, which would leave the grains without it.
+  problem_.angularVelocity = std::move(grains_.angularVelocity);
+  grains_.angularVelocity = std::vector<AngVec>();
+  problem_.angularVelocity.reserve(nBodies);
+  for (int k = 0; k < n; ++k)
+    if (!grains_.fixed[k]) {
+      const AngVec& torque = forced ? grains_.externalTorque[k] : DimTraits<Dim>::zeroAngular();
+      problem_.angularVelocity[k] = problem_.angularVelocity[k] + (h / grains_.inertia[k]) * torque;
+    }
+  for (int w = 0; w < nWalls; ++w) problem_.angularVelocity.push_back(DimTraits<Dim>::zeroAngular());
   if (settings_.recordContactProblem) {
     recordedProblem_ = problem_;
     haveRecordedProblem_ = true;
@@ -571,8 +591,10 @@ template<int Dim> StepReport System<Dim>::step(double h) {
     if (needsProjection) grains_.position[k] += correction[k];
     wrapPeriodic(grains_.position[k]);
     grains_.velocity[k] = newVelocity;
-    grains_.angularVelocity[k] = problem_.angularVelocity[k];
   }
+  grains_.angularVelocity = std::move(problem_.angularVelocity);
+  problem_.angularVelocity = std::vector<AngVec>();
+  grains_.angularVelocity.resize(n);  // drops the walls' entries, keeps the capacity for the next step
   walls_.advance(h);
   freeVector(gapEnd);
   freeVector(correction);
@@ -652,6 +674,11 @@ template<int Dim> std::vector<ContactInfo<Dim>> System<Dim>::contacts() const {
 template<int Dim> typename System<Dim>::State System<Dim>::saveState() const {
   State s;
   s.grains = grains_;
+  // forces and drag are not part of the state (restoreState keeps the current ones)
+  std::vector<Vec>().swap(s.grains.externalForce);
+  std::vector<AngVec>().swap(s.grains.externalTorque);
+  std::vector<double>().swap(s.grains.dragCoefficient);
+  std::vector<Vec>().swap(s.grains.fluidVelocity);
   s.wallOffsets = walls_.offsets();
   s.impulses = memory_;
   s.time = time_;
@@ -665,26 +692,39 @@ template<int Dim> void System<Dim>::restoreState(const State& s) {
     throw InputError("restoreState: the state has " + std::to_string(s.grains.size()) + " grains, the system " +
                      std::to_string(grains_.size()));
   // restore keeps the caller's current forces and drag, which the coupled loop sets anew
-  std::vector<Vec> force(grains_.size()), fluidVelocity(grains_.size());
-  std::vector<AngVec> torque(grains_.size());
-  std::vector<double> beta(grains_.size());
+  const bool forced = !grains_.externalForce.empty(), dragged = !grains_.dragCoefficient.empty();
+  std::vector<Vec> force(forced ? grains_.size() : 0), fluidVelocity(dragged ? grains_.size() : 0);
+  std::vector<AngVec> torque(forced ? grains_.size() : 0);
+  std::vector<double> beta(dragged ? grains_.size() : 0);
   for (int k = 0; k < grains_.size(); ++k) {
     const int id = grains_.stableId[k];
-    force[id] = grains_.externalForce[k];
-    torque[id] = grains_.externalTorque[k];
-    beta[id] = grains_.dragCoefficient[k];
-    fluidVelocity[id] = grains_.fluidVelocity[k];
+    if (forced) {
+      force[id] = grains_.externalForce[k];
+      torque[id] = grains_.externalTorque[k];
+    }
+    if (dragged) {
+      beta[id] = grains_.dragCoefficient[k];
+      fluidVelocity[id] = grains_.fluidVelocity[k];
+    }
   }
   if (s.orderVersion != orderVersion_ && !problem_.contacts.empty() && problemStableIds_.empty())
     problemStableIds_ = grains_.stableId;  // contacts() of the last step stays valid
   grains_ = s.grains;
+  grains_.externalForce.resize(force.size());
+  grains_.externalTorque.resize(torque.size());
+  grains_.dragCoefficient.resize(beta.size());
+  grains_.fluidVelocity.resize(fluidVelocity.size());
   for (int k = 0; k < grains_.size(); ++k) {
     const int id = grains_.stableId[k];
     indexOfId_[id] = k;
-    grains_.externalForce[k] = force[id];
-    grains_.externalTorque[k] = torque[id];
-    grains_.dragCoefficient[k] = beta[id];
-    grains_.fluidVelocity[k] = fluidVelocity[id];
+    if (forced) {
+      grains_.externalForce[k] = force[id];
+      grains_.externalTorque[k] = torque[id];
+    }
+    if (dragged) {
+      grains_.dragCoefficient[k] = beta[id];
+      grains_.fluidVelocity[k] = fluidVelocity[id];
+    }
   }
   walls_.setOffsets(s.wallOffsets);
   memory_ = s.impulses;

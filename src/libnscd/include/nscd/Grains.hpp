@@ -32,10 +32,12 @@ template<int Dim> struct Grains {
   std::vector<char> fixed;  // 1: infinite mass, moves with its own velocity
   std::vector<int> stableId;
 
-  // Set by the caller every coupled step (they persist until changed).
-  std::vector<Vec> externalForce;
+  // Set by the caller every coupled step (they persist until changed). Allocated
+  // by the first setExternalForce / setDrag: empty means zero for every grain
+  // (a dry scene does not pay 80 B per grain in 3D for them).
+  std::vector<Vec> externalForce;       // with externalTorque: both empty or both of size()
   std::vector<AngVec> externalTorque;
-  std::vector<double> dragCoefficient;  // beta_i in N s/m (2D: per unit depth)
+  std::vector<double> dragCoefficient;  // beta_i in N s/m (2D: per unit depth); with fluidVelocity
   std::vector<Vec> fluidVelocity;       // u_f,i
 
   int size() const { return static_cast<int>(position.size()); }
