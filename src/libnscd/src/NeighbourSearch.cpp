@@ -658,6 +658,13 @@ const std::vector<CandidatePair<Dim>>& NeighbourSearch<Dim>::candidates() const 
 }
 
 template<int Dim>
+std::vector<CandidatePair<Dim>> NeighbourSearch<Dim>::takeCandidates() {
+    std::vector<CandidatePair<Dim>> out;
+    out.swap(impl_->pairs);
+    return out;
+}
+
+template<int Dim>
 int NeighbourSearch<Dim>::nRebuilds() const {
     return impl_->nRebuilds;
 }

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "PairCandidates.hpp"
 
+#include "Memory.hpp"
 #include "VerletCriterion.hpp"
 
 #include <algorithm>
@@ -61,14 +62,20 @@ template<int Dim> bool PairCandidates<Dim>::update(const Vec* x, const double* r
     impl_->search = std::make_unique<NeighbourSearch<Dim>>(impl_->skin);
     impl_->search->setPeriodicBox(impl_->box);
   }
-  const bool rebuilt = impl_->search->update(x, r, n, impl_->alertInUse);
-  if (rebuilt) ++rebuilds_;
+  bool rebuilt;
+  try {
+    rebuilt = impl_->search->update(x, r, n, impl_->alertInUse);
+  } catch (...) {
+    packed_.clear();  // never serve a stale list
+    throw;
+  }
+  if (rebuilt) {
+    std::vector<GrainPair<Dim>> pairs = impl_->search->takeCandidates();
+    packed_.assign(pairs);
+    freeVector(pairs);
+    ++rebuilds_;
+  }
   return rebuilt;
-}
-
-template<int Dim> const std::vector<GrainPair<Dim>>& PairCandidates<Dim>::candidates() const {
-  if (impl_->search) return impl_->search->candidates();
-  return pairs_;  // never filled: empty until the first update
 }
 
 #else
@@ -107,7 +114,7 @@ template<int Dim> bool PairCandidates<Dim>::update(const Vec* x, const double* r
 
   m.alertInUse = wanted;
   m.reference.assign(x, x + n);
-  pairs_.clear();
+  std::vector<GrainPair<Dim>> pairs_;
   const Vec period = m.hi - m.lo;
   const double reach = m.alertInUse + m.skin;
   for (int i = 0; i < n; ++i)
@@ -122,11 +129,10 @@ template<int Dim> bool PairCandidates<Dim>::update(const Vec* x, const double* r
       const double reachIJ = r[i] + r[j] + reach;
       if (d.squaredNorm() <= reachIJ * reachIJ) pairs_.push_back(GrainPair<Dim>{i, j, image});
     }
+  packed_.assign(pairs_);
   ++rebuilds_;
   return true;
 }
-
-template<int Dim> const std::vector<GrainPair<Dim>>& PairCandidates<Dim>::candidates() const { return pairs_; }
 
 #endif
 

@@ -4,6 +4,7 @@
 // otherwise a brute-force Verlet list with the same contract stands in.
 #pragma once
 
+#include "PackedPairs.hpp"
 #include "nscd/Core.hpp"
 
 #include <array>
@@ -21,8 +22,6 @@
 namespace nscd::detail {
 
 #if NSCD_HAVE_NEIGHBOUR_SEARCH
-// The search's own pairs are handed out as they are: a copy would cost 20 B per
-// pair (3D) for as long as the list is cached.
 template<int Dim> using GrainPair = CandidatePair<Dim>;
 #else
 template<int Dim> struct GrainPair {
@@ -39,14 +38,18 @@ template<int Dim> class PairCandidates {
   void setPeriodic(const std::array<bool, Dim>& periodic, const Vec& lo, const Vec& hi);
   // Superset of all pairs with gap <= alert. Returns true if the list was rebuilt.
   bool update(const Vec* positions, const double* radii, int n, double alert);
-  const std::vector<GrainPair<Dim>>& candidates() const;
+  // f(const GrainPair<Dim>&) for every candidate, in the order the search built them.
+  // The list is cached between rebuilds as PackedPairs (~4 instead of 20 B per pair
+  // in 3D, for the whole step), not as the search's own vector.
+  template<class F> void forEach(F&& f) const { packed_.template forEach<GrainPair<Dim>>(f); }
+  std::size_t size() const { return packed_.size(); }
   int nRebuilds() const { return rebuilds_; }
   static const char* backend();  // "CGAL NeighbourSearch" or "brute force"
 
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
-  std::vector<GrainPair<Dim>> pairs_;
+  PackedPairs<Dim> packed_;
   int rebuilds_ = 0;
 };
 

@@ -92,6 +92,11 @@ public:
     // Superset of the pairs with gap <= alert (built with threshold alert + skin).
     const std::vector<CandidatePair<Dim>>& candidates() const;
 
+    // Moves the list of the last rebuild out, for a caller that keeps it in a form of
+    // its own: candidates() is then empty until update() rebuilds (returns true); an
+    // update() that does not rebuild means the list taken is still valid.
+    std::vector<CandidatePair<Dim>> takeCandidates();
+
     int nRebuilds() const;
 
     double skin() const;
