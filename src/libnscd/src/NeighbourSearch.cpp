@@ -128,10 +128,9 @@ struct Tri<2> {
     using BP = K::Point_2;
     using WP = K::Weighted_point_2;
 
-    static void build(const std::vector<double>& xyz, const std::vector<double>& w,
-                      std::vector<int>& order, std::vector<char>& isVertex,
-                      std::vector<std::pair<int, int>>& edges) {
-        const std::size_t N = w.size();
+    // xyz: N points; weight of q = R[q]^2
+    static void build(const double* xyz, const double* R, std::size_t N, std::vector<int>& order,
+                      std::vector<char>& isVertex, std::vector<std::pair<int, int>>& edges) {
         std::vector<BP> pts;
         pts.reserve(N);
         for (std::size_t q = 0; q < N; ++q) pts.emplace_back(xyz[2 * q], xyz[2 * q + 1]);
@@ -144,7 +143,7 @@ struct Tri<2> {
         RT rt;
         RT::Face_handle hint;
         for (int q : order) {
-            RT::Vertex_handle v = rt.insert(WP(pts[q], w[q]), hint);
+            RT::Vertex_handle v = rt.insert(WP(pts[q], R[q] * R[q]), hint);
             if (v != RT::Vertex_handle()) {
                 if (v->info().idx < 0) v->info().idx = q;  // not an existing duplicate
                 hint = v->face();
@@ -222,19 +221,17 @@ struct Tri<3> {
     using BP = K::Point_3;
     using WP = K::Weighted_point_3;
 
-    static void build(const std::vector<double>& xyz, const std::vector<double>& w,
-                      std::vector<int>& order, std::vector<char>& isVertex,
-                      std::vector<std::pair<int, int>>& edges) {
-        const std::size_t N = w.size();
+    static void build(const double* xyz, const double* R, std::size_t N, std::vector<int>& order,
+                      std::vector<char>& isVertex, std::vector<std::pair<int, int>>& edges) {
         // sorted through a map that reads the coordinates in place (no copy of the points)
         order.resize(N);
         std::iota(order.begin(), order.end(), 0);
         using Traits = CGAL::Spatial_sort_traits_adapter_3<K, XyzMap<3>>;
-        CGAL::spatial_sort(order.begin(), order.end(), Traits(XyzMap<3>{xyz.data()}));
+        CGAL::spatial_sort(order.begin(), order.end(), Traits(XyzMap<3>{xyz}));
         RT rt;
         RT::Cell_handle hint;
         for (int q : order) {
-            const WP wp(BP(xyz[3 * q], xyz[3 * q + 1], xyz[3 * q + 2]), w[q]);
+            const WP wp(BP(xyz[3 * q], xyz[3 * q + 1], xyz[3 * q + 2]), R[q] * R[q]);
             RT::Locate_type lt;
             int li, lj;
             RT::Cell_handle c = rt.locate(wp, lt, li, lj, hint);
@@ -249,8 +246,9 @@ struct Tri<3> {
         isVertex.assign(N, 0);
         for (auto v = rt.finite_vertices_begin(); v != rt.finite_vertices_end(); ++v)
             isVertex[v->info().idx] = 1;
-        edges.clear();
-        edges.reserve(8 * N);
+        // exact size: a guess that falls short would double the buffer beside the triangulation
+        std::vector<std::pair<int, int>>().swap(edges);
+        edges.reserve(rt.number_of_finite_edges());
         for (auto e = rt.finite_edges_begin(); e != rt.finite_edges_end(); ++e) {
             const auto c = e->first;
             edges.emplace_back(c->vertex(e->second)->info().idx, c->vertex(e->third)->info().idx);
@@ -306,23 +304,29 @@ void checkInput(const Eigen::Matrix<double, Dim, 1>* x, const double* r, int n, 
 }
 
 // Original points (wrapped) followed by periodic image copies within `margin` of the box.
+// Without periodicity the points are the positions as given, read in place (no copy:
+// the copies would sit beside the triangulation, 52 B per grain in 3D).
 template<int Dim>
 struct PointSet {
-    std::vector<double> xyz;                  // N*Dim
-    std::vector<int> grain;                   // N
-    std::vector<std::array<int, Dim>> shift;  // N, copy shift s (zero for originals)
-    std::vector<std::array<int, Dim>> wrap;   // n, k_i with x_i = w_i + k_i L
-    int N() const { return static_cast<int>(grain.size()); }
-    const double* p(int q) const { return &xyz[static_cast<std::size_t>(q) * Dim]; }
+    int n = 0;                                // originals: point q < n is grain q
+    const double* base = nullptr;             // N*Dim coordinates: xyz, or the positions
+    std::vector<double> xyz;                  // periodic only: N*Dim (originals wrapped, then copies)
+    std::vector<int> copyGrain;               // per copy q >= n: its grain
+    std::vector<std::array<int, Dim>> copyShift;  // per copy: shift s
+    std::vector<std::array<int, Dim>> wrap;   // periodic only, n: k_i with x_i = w_i + k_i L
+    int N() const { return n + static_cast<int>(copyGrain.size()); }
+    const double* p(int q) const { return base + static_cast<std::size_t>(q) * Dim; }
+    int grain(int q) const { return q < n ? q : copyGrain[q - n]; }
+    std::array<int, Dim> shift(int q) const { return q < n ? std::array<int, Dim>{} : copyShift[q - n]; }
+    std::array<int, Dim> wrapOf(int i) const { return wrap.empty() ? std::array<int, Dim>{} : wrap[i]; }
 };
 
 template<int Dim>
 void makePointSet(const Eigen::Matrix<double, Dim, 1>* x, int n, const PeriodicBox<Dim>& box, double margin,
                   PointSet<Dim>& ps) {
-    ps.xyz.assign(static_cast<std::size_t>(n) * Dim, 0.0);
-    ps.grain.resize(n);
-    ps.shift.assign(n, std::array<int, Dim>{});
-    ps.wrap.assign(n, std::array<int, Dim>{});
+    ps.n = n;
+    ps.copyGrain.clear();
+    ps.copyShift.clear();
     std::array<double, Dim> L{};
     bool anyPeriodic = false;
     for (int k = 0; k < Dim; ++k)
@@ -330,8 +334,16 @@ void makePointSet(const Eigen::Matrix<double, Dim, 1>* x, int n, const PeriodicB
             L[k] = box.hi[k] - box.lo[k];
             anyPeriodic = true;
         }
+    static_assert(sizeof(Eigen::Matrix<double, Dim, 1>) == Dim * sizeof(double), "positions must be packed");
+    if (!anyPeriodic) {
+        std::vector<double>().swap(ps.xyz);
+        std::vector<std::array<int, Dim>>().swap(ps.wrap);
+        ps.base = n > 0 ? x[0].data() : nullptr;
+        return;
+    }
+    ps.xyz.assign(static_cast<std::size_t>(n) * Dim, 0.0);
+    ps.wrap.assign(n, std::array<int, Dim>{});
     for (int i = 0; i < n; ++i) {
-        ps.grain[i] = i;
         for (int k = 0; k < Dim; ++k) {
             double v = x[i][k];
             if (box.periodic[k]) {
@@ -344,7 +356,6 @@ void makePointSet(const Eigen::Matrix<double, Dim, 1>* x, int n, const PeriodicB
             ps.xyz[static_cast<std::size_t>(i) * Dim + k] = v;
         }
     }
-    if (!anyPeriodic) return;
     const std::size_t limit = 64 * static_cast<std::size_t>(n) + 200000;
     std::array<int, Dim> smin{}, smax{}, s{};
     for (int i = 0; i < n; ++i) {
@@ -370,10 +381,10 @@ void makePointSet(const Eigen::Matrix<double, Dim, 1>* x, int n, const PeriodicB
         s = smin;
         while (true) {
             if (!isZero<Dim>(s)) {
-                ps.grain.push_back(i);
-                ps.shift.push_back(s);
+                ps.copyGrain.push_back(i);
+                ps.copyShift.push_back(s);
                 for (int k = 0; k < Dim; ++k) ps.xyz.push_back(w[k] + (box.periodic[k] ? s[k] * L[k] : 0.0));
-                if (ps.grain.size() > limit)
+                if (ps.copyGrain.size() + n > limit)
                     throw std::invalid_argument(
                         "nscd::NeighbourSearch: periodic period far too small for the grain size + alert + skin");
             }
@@ -388,6 +399,7 @@ void makePointSet(const Eigen::Matrix<double, Dim, 1>* x, int n, const PeriodicB
             if (k == Dim) break;
         }
     }
+    ps.base = ps.xyz.data();
 }
 
 template<int Dim>
@@ -404,14 +416,15 @@ double dist2(const double* a, const double* b) {
 template<int Dim>
 inline bool emitPair(const PointSet<Dim>& ps, const double* r, int i, int q, double thr,
                      std::vector<CandidatePair<Dim>>& out) {
-    const int j = ps.grain[q];
+    const int j = ps.grain(q);
     if (j < i || q == i) return false;  // j < i: found from j's side
     const double d = std::sqrt(dist2<Dim>(ps.p(i), ps.p(q)));
     if (d - r[i] - r[j] > thr) return false;
     CandidatePair<Dim> c;
     c.i = i;
     c.j = j;
-    for (int k = 0; k < Dim; ++k) c.image[k] = ps.shift[q][k] + ps.wrap[i][k] - ps.wrap[j][k];
+    const std::array<int, Dim> s = ps.shift(q), wi = ps.wrapOf(i), wj = ps.wrapOf(j);
+    for (int k = 0; k < Dim; ++k) c.image[k] = s[k] + wi[k] - wj[k];
     if (j == i && !lexPositive<Dim>(c.image)) return false;
     out.push_back(c);
     return true;
@@ -457,7 +470,7 @@ struct NeighbourSearch<Dim>::Impl {
 
     // work arrays kept between builds
     PointSet<Dim> ps;
-    std::vector<double> weight, R;
+    std::vector<double> R;  // inflated radii; the weights are R^2, computed where used
     std::vector<int> order, anchor, stamp, queue;
     std::vector<char> isVertex, keep, notOwn;
     std::vector<std::pair<int, int>> edges;
@@ -466,8 +479,9 @@ struct NeighbourSearch<Dim>::Impl {
     void build(const Vec* x, const double* r, int nn, double al);
     void releaseWork() {
         auto release = [](auto& v) { std::decay_t<decltype(v)>().swap(v); };
-        release(ps.xyz), release(ps.grain), release(ps.shift), release(ps.wrap);
-        release(weight), release(R), release(order), release(anchor), release(stamp), release(queue);
+        release(ps.xyz), release(ps.copyGrain), release(ps.copyShift), release(ps.wrap);
+        ps.base = nullptr;
+        release(R), release(order), release(anchor), release(stamp), release(queue);
         release(isVertex), release(keep), release(notOwn), release(edges);
         for (Csr* c : {&full, &g, &anchored}) release(c->start), release(c->adj);
     }
@@ -488,13 +502,10 @@ void NeighbourSearch<Dim>::Impl::build(const Vec* x, const double* r, int nn, do
     const double margin = 3.0 * Rmax * (1.0 + 1e-6);
     makePointSet<Dim>(x, nn, box, margin, ps);
     const int N = ps.N();
-    weight.resize(N);
     R.resize(N);
-    for (int q = 0; q < N; ++q) {
-        R[q] = r[ps.grain[q]] + 0.5 * t;
-        weight[q] = R[q] * R[q];
-    }
-    Tri<Dim>::build(ps.xyz, weight, order, isVertex, edges);
+    for (int q = 0; q < N; ++q) R[q] = r[ps.grain(q)] + 0.5 * t;
+    Tri<Dim>::build(ps.base, R.data(), static_cast<std::size_t>(N), order, isVertex, edges);
+    auto weight = [&](int q) { return R[q] * R[q]; };
     const auto t1 = Clock::now();
 
     // filtered graph G and the "not in its own power cell" marks (conservative, in double;
@@ -507,9 +518,10 @@ void NeighbourSearch<Dim>::Impl::build(const Vec* x, const double* r, int nn, do
         const double s = R[u] + R[v];
         keep[e] = d2 <= s * s * (1.0 + rel);
         // pow_u(p_v) = d2 - w_u  vs  pow_v(p_v) = -w_v
-        const double tol = rel * (weight[u] + weight[v] + d2);
-        if (d2 - weight[u] <= -weight[v] + tol) notOwn[v] = 1;
-        if (d2 - weight[v] <= -weight[u] + tol) notOwn[u] = 1;
+        const double wu = weight(u), wv = weight(v);
+        const double tol = rel * (wu + wv + d2);
+        if (d2 - wu <= -wv + tol) notOwn[v] = 1;
+        if (d2 - wv <= -wu + tol) notOwn[u] = 1;
     }
     stats.nPoints = N;
     stats.nEdges = static_cast<long long>(edges.size());
@@ -547,7 +559,7 @@ void NeighbourSearch<Dim>::Impl::build(const Vec* x, const double* r, int nn, do
             int best = v;
             for (int a = full.start[v]; a < full.start[v + 1]; ++a) {
                 const int u = full.adj[a];
-                if (Tri<Dim>::closer(pq, ps.p(u), weight[u], ps.p(best), weight[best])) best = u;
+                if (Tri<Dim>::closer(pq, ps.p(u), weight(u), ps.p(best), weight(best))) best = u;
             }
             if (best == v) break;
             v = best;

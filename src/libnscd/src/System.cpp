@@ -239,44 +239,33 @@ template<int Dim> StepReport System<Dim>::step(double h) {
   freeVector(problem_.contacts);
   freeVector(problemExtra_);
   std::vector<int>().swap(problemStableIds_);
-  // free velocities (implicit Euler drag) and effective inverse masses; exact
-  // capacity (grains + walls), since growing by push_back would double it
-  const std::size_t nBodies = static_cast<std::size_t>(n) + walls_.size();
-  for (auto* v : {&problem_.invMass, &problem_.invInertia})
-    if (v->capacity() != nBodies) {
-      v->clear();
-      v->shrink_to_fit();
-      v->reserve(nBodies);
-    }
-  if (problem_.velocity.capacity() != nBodies) {
-    std::vector<Vec>().swap(problem_.velocity);
-    problem_.velocity.reserve(nBodies);
-  }
-  problem_.velocity.resize(n);
-  problem_.invMass.resize(n);
-  problem_.invInertia.resize(n);
-  double maxSpeed = 0.0;
-  Vec velocityLo = Vec::Constant(std::numeric_limits<double>::max()), velocityHi = -velocityLo;
+  // Free velocities (implicit Euler drag) and effective masses, one expression
+  // for the alert below and for the problem. The problem's body arrays are filled
+  // only after the neighbour search, so that they do not sit beside its
+  // triangulation (peak memory): the alert recomputes the free velocities.
   const bool forced = !grains_.externalForce.empty(), dragged = !grains_.dragCoefficient.empty();
   const Vec zero = Vec::Zero();
-  for (int k = 0; k < n; ++k) {
+  auto freeVelocity = [&](int k, double& effectiveMass) -> Vec {
     if (grains_.fixed[k]) {
-      problem_.velocity[k] = grains_.velocity[k];
-      problem_.invMass[k] = problem_.invInertia[k] = 0.0;
-    } else {
-      // absent arrays read as zeros, in the same expression (same bits)
-      const double m = grains_.mass[k], beta = dragged ? grains_.dragCoefficient[k] : 0.0;
-      const Vec& force = forced ? grains_.externalForce[k] : zero;
-      const Vec& fluidVelocity = dragged ? grains_.fluidVelocity[k] : zero;
-      const double effectiveMass = m + h * beta;
-      problem_.velocity[k] = (m * grains_.velocity[k] + h * (force + m * gravity_ + beta * fluidVelocity)) / effectiveMass;
-      problem_.invMass[k] = 1.0 / effectiveMass;
-      problem_.invInertia[k] = 1.0 / grains_.inertia[k];
+      effectiveMass = 0.0;  // infinite, marked 0
+      return grains_.velocity[k];
     }
-    maxSpeed = std::max({maxSpeed, problem_.velocity[k].norm(), grains_.velocity[k].norm()});
-    for (const Vec& v : {problem_.velocity[k], grains_.velocity[k]}) {
-      velocityLo = velocityLo.cwiseMin(v);
-      velocityHi = velocityHi.cwiseMax(v);
+    // absent arrays read as zeros, in the same expression (same bits)
+    const double m = grains_.mass[k], beta = dragged ? grains_.dragCoefficient[k] : 0.0;
+    const Vec& force = forced ? grains_.externalForce[k] : zero;
+    const Vec& fluidVelocity = dragged ? grains_.fluidVelocity[k] : zero;
+    effectiveMass = m + h * beta;
+    return (m * grains_.velocity[k] + h * (force + m * gravity_ + beta * fluidVelocity)) / effectiveMass;
+  };
+  double maxSpeed = 0.0;
+  Vec velocityLo = Vec::Constant(std::numeric_limits<double>::max()), velocityHi = -velocityLo;
+  for (int k = 0; k < n; ++k) {
+    double effectiveMass;
+    const Vec v = freeVelocity(k, effectiveMass);
+    maxSpeed = std::max({maxSpeed, v.norm(), grains_.velocity[k].norm()});
+    for (const Vec& u : {v, grains_.velocity[k]}) {
+      velocityLo = velocityLo.cwiseMin(u);
+      velocityHi = velocityHi.cwiseMax(u);
     }
   }
   // Alerts: no pair that can close within the step is missed. Two grains
@@ -286,8 +275,11 @@ template<int Dim> StepReport System<Dim>::step(double h) {
   // at |v| + |v_wall|.
   const Vec reference = 0.5 * (velocityLo + velocityHi);
   double spread = 0.0;
-  for (int k = 0; k < n; ++k)
-    spread = std::max({spread, (problem_.velocity[k] - reference).norm(), (grains_.velocity[k] - reference).norm()});
+  for (int k = 0; k < n; ++k) {
+    double effectiveMass;
+    const Vec v = freeVelocity(k, effectiveMass);
+    spread = std::max({spread, (v - reference).norm(), (grains_.velocity[k] - reference).norm()});
+  }
   double wallSpeed = 0.0;
   for (int w = 0; w < walls_.size(); ++w) wallSpeed = std::max(wallSpeed, walls_.velocity(w).norm());
   const double baseAlert = settings_.alertDistance > 0.0 ? settings_.alertDistance : 0.05 * minRadius;
@@ -310,6 +302,22 @@ template<int Dim> StepReport System<Dim>::step(double h) {
     report.neighbourListRebuilt = pairSearch_->update(grains_.position.data(), grains_.radius.data(), n, alert);
   // a rebuild has freed its triangulation and work arrays, ~500 B per grain (3D)
   if (report.neighbourListRebuilt) releaseFreedHeapPages(static_cast<std::size_t>(n) * (Dim == 3 ? 500 : 200));
+
+  // the problem's bodies at their exact size (grains + walls): push_back would double it
+  const std::size_t nBodies = static_cast<std::size_t>(n) + walls_.size();
+  problem_.velocity.clear();  // a step that threw may have left them filled
+  problem_.invMass.clear();
+  problem_.invInertia.clear();
+  problem_.velocity.reserve(nBodies);
+  problem_.invMass.reserve(nBodies);
+  problem_.invInertia.reserve(nBodies);
+  for (int k = 0; k < n; ++k) {
+    double effectiveMass;
+    problem_.velocity.push_back(freeVelocity(k, effectiveMass));
+    const bool fixed = grains_.fixed[k];
+    problem_.invMass.push_back(fixed ? 0.0 : 1.0 / effectiveMass);
+    problem_.invInertia.push_back(fixed ? 0.0 : 1.0 / grains_.inertia[k]);
+  }
 
   const Vec period = periodicity_.hi - periodicity_.lo;
   // Candidates within the alert distance. Grain pairs keep only their indices (12
@@ -563,6 +571,7 @@ template<int Dim> StepReport System<Dim>::step(double h) {
   walls_.advance(h);
   freeVector(gapEnd);
   freeVector(correction);
+  freeVector(problem_.velocity);  // read back; re-made at the next step
 
   // warm-start memory for the next step, at its exact size
   std::size_t nActive = 0;
