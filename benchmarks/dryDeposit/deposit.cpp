@@ -375,10 +375,40 @@ template<int Dim> int replay(const Options& o) {
   return 0;
 }
 
+// The deposit's first 64 grains (part of its bottom layer) on its floor, stepped
+// until they have landed, then destroyed: the fixed costs of the steps (code pages
+// of libnscd, CGAL and libstdc++, allocator arenas) are then resident when the warm
+// baseline is read. The deposit's own grains rather than a made-up cluster: a
+// regular one hits CGAL's degenerate-case code, ~340 KiB of code pages that the
+// deposit never touches (they would then inflate the peak of the run itself).
+template<int Dim> void warmUp(const Options& o, const std::vector<std::vector<double>>& rows) {
+  using Vec = nscd::VecT<Dim>;
+  nscd::StepSettings settings;
+  settings.solver.tolerance = o.tol;
+  settings.solver.maxIterations = o.maxIter;
+  if (!o.start.empty()) settings.overlapTolerance = 1e-2;  // as run()
+  nscd::System<Dim> sys(settings);
+  const int glass = sys.addMaterial(kDensity);
+  sys.setContactLaw(glass, glass, o.mu, 0.0);
+  for (std::size_t k = 0; k < std::min<std::size_t>(64, rows.size()); ++k) {
+    Vec x;
+    for (int d = 0; d < Dim; ++d) x[d] = rows[k][d];
+    sys.addGrain(x, rows[k][Dim], glass);
+  }
+  Vec up = Vec::Zero();
+  up[Dim - 1] = 1.0;
+  sys.addPlane(Vec::Zero(), up, glass);
+  sys.setGravity(-kGravity * up);
+  for (int step = 0; step < 20; ++step) sys.step(o.h);
+}
+
 template<int Dim> int run(const Options& o, const Geometry& g, const std::vector<std::vector<double>>& rows) {
   using Vec = nscd::VecT<Dim>;
   // ---- baseline: everything the driver itself holds is allocated already
   const long rss0 = maxRssKiB();
+  // ---- warm baseline (bytes_per_grain_warm): rss0 plus the fixed costs of a first step
+  warmUp<Dim>(o, rows);
+  const long rss0Warm = maxRssKiB();
   const auto wall0 = std::chrono::steady_clock::now();
 
   nscd::StepSettings settings;
@@ -517,6 +547,7 @@ template<int Dim> int run(const Options& o, const Geometry& g, const std::vector
               maxPen, maxPen / kRadiusMin, maxPenTime);
   std::printf("rss_baseline_kib %ld\nrss_peak_kib %ld\nbytes_per_grain %.1f\n", rss0, rss1,
               1024.0 * double(rss1 - rss0) / g.n);
+  std::printf("rss_warm_baseline_kib %ld\nbytes_per_grain_warm %.1f\n", rss0Warm, 1024.0 * double(rss1 - rss0Warm) / g.n);
   if (windowSteps > 0)
     std::printf("window_time %.6g\nwindow_steps %ld\nwindow_wall_seconds %.6g\nwindow_cpu_seconds %.6g\n"
                 "window_us_per_grain_step %.6g\nwindow_cpu_us_per_grain_step %.6g\nwindow_nlgs_mean %.4g\n"
