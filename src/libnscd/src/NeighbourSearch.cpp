@@ -246,9 +246,13 @@ struct Tri<3> {
         isVertex.assign(N, 0);
         for (auto v = rt.finite_vertices_begin(); v != rt.finite_vertices_end(); ++v)
             isVertex[v->info().idx] = 1;
-        // exact size: a guess that falls short would double the buffer beside the triangulation
+        // A guess that falls short would double the buffer beside the triangulation.
+        // In dimension 3 the triangulation (infinite vertex and cells included) is a
+        // 3-sphere: V - E + F - C = 0 with F = 2C, so E = V + C bounds the finite edges
+        // (over by the hull vertices only), in O(1); counting them would walk all cells.
         std::vector<std::pair<int, int>>().swap(edges);
-        edges.reserve(rt.number_of_finite_edges());
+        edges.reserve(rt.dimension() == 3 ? rt.number_of_vertices() + 1 + rt.tds().number_of_cells()
+                                          : rt.number_of_finite_edges());
         for (auto e = rt.finite_edges_begin(); e != rt.finite_edges_end(); ++e) {
             const auto c = e->first;
             edges.emplace_back(c->vertex(e->second)->info().idx, c->vertex(e->third)->info().idx);
