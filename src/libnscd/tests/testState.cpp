@@ -83,4 +83,56 @@ TEST(State, ReorderKeepsStableIds) {
   EXPECT_TRUE(permuted);
 }
 
+// External forces and drag are stored only once set (a dry scene pays nothing
+// for them): a scene that sets them all to zero explicitly, from the start, must
+// run bit for bit like one that never sets them; grains added afterwards and
+// save/restore keep the arrays consistent.
+template<int Dim> void checkOptionalArraysAreZeros() {
+  using Vec = nscd::VecT<Dim>;
+  nscd::System<Dim> dry, zeroed;
+  for (auto* sys : {&dry, &zeroed}) {
+    sys->settings().reorderInterval = 7;
+    buildPile<Dim>(*sys);
+  }
+  for (int id = 0; id < zeroed.numGrains(); ++id) {
+    zeroed.setExternalForce(id, Vec::Zero());
+    zeroed.setDrag(id, 0.0, Vec::Zero());
+  }
+  EXPECT_TRUE(dry.grains().externalForce.empty());
+  EXPECT_TRUE(dry.grains().dragCoefficient.empty());
+  for (int s = 0; s < 40; ++s) {
+    dry.step(1e-3);
+    zeroed.step(1e-3);
+  }
+  for (int id = 0; id < dry.numGrains(); ++id) {
+    ASSERT_EQ(dry.position(id), zeroed.position(id)) << id;
+    ASSERT_EQ(dry.velocity(id), zeroed.velocity(id)) << id;
+    ASSERT_EQ(dry.angularVelocity(id), zeroed.angularVelocity(id)) << id;
+  }
+  // a grain added after the arrays exist gets zeros; one push on the last grain
+  const int late = zeroed.addGrain(Vec::Constant(0.2), 0.01, 0);
+  EXPECT_EQ(zeroed.grains().externalForce.size(), static_cast<std::size_t>(zeroed.numGrains()));
+  EXPECT_EQ(zeroed.grains().fluidVelocity.size(), static_cast<std::size_t>(zeroed.numGrains()));
+  const auto saved = zeroed.saveState();
+  EXPECT_TRUE(saved.grains.externalForce.empty());  // not part of the state
+  Vec push = Vec::Zero();
+  push[0] = 1e-3;
+  zeroed.setExternalForce(late, push);
+  zeroed.setDrag(late - 1, 0.5, push);
+  zeroed.step(1e-3);
+  const Vec pushedOnce = zeroed.velocity(late);
+  EXPECT_GT(pushedOnce[0], 0.0);
+  // restore keeps the caller's current forces and drag (by stable id)
+  zeroed.restoreState(saved);
+  zeroed.step(1e-3);
+  EXPECT_EQ(zeroed.velocity(late), pushedOnce);
+  // a dry scene that sets a force later on allocates then
+  dry.setExternalForce(0, push);
+  EXPECT_EQ(dry.grains().externalForce.size(), static_cast<std::size_t>(dry.numGrains()));
+  EXPECT_TRUE(dry.grains().dragCoefficient.empty());
+  dry.step(1e-3);
+}
+
 }  // namespace
+TEST(State, OptionalArraysActAsZeros2D) { checkOptionalArraysAreZeros<2>(); }
+TEST(State, OptionalArraysActAsZeros3D) { checkOptionalArraysAreZeros<3>(); }
