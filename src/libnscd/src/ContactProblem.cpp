@@ -24,20 +24,6 @@ template<int Dim> struct SolverBody {
   double invMass, invInertia;
 };
 
-// What a local solve needs of a contact beyond its record, computed once per solve
-// so that a sweep divides nothing: the reciprocals of W, and in 3D the division of
-// the contact's tangent basis (which the record does not store).
-template<int Dim> struct ContactConstants {
-  double invWn, invWt;
-  std::array<VecT<Dim>, Dim - 1> tangents(const typename ContactProblem<Dim>::Contact& c) const { return c.tangents(); }
-};
-template<> struct ContactConstants<3> {
-  double invWn, invWt, basisFactor;
-  std::array<Eigen::Vector3d, 2> tangents(const ContactProblem<3>::Contact& c) const {
-    return detail::duffBasis(c.normal, basisFactor);
-  }
-};
-
 // Relative velocity at the contact point of b with respect to a, in local
 // coordinates (normal, tangents). Rotation adds nothing to the normal part
 // because the normal passes through both centres.
@@ -108,9 +94,7 @@ template<int Dim> SolveReport solve(ContactProblem<Dim>& p, const SolverSettings
     std::vector<double>().swap(p.invMass);
     std::vector<double>().swap(p.invInertia);
   }
-  std::vector<ContactConstants<Dim>> constants;
   auto copyBack = [&] {
-    std::vector<ContactConstants<Dim>>().swap(constants);  // before the velocities are re-allocated (peak memory)
     if (releaseInputs) {
       p.velocity.resize(nBodies);
       p.angularVelocity.resize(nBodies);
@@ -129,13 +113,6 @@ template<int Dim> SolveReport solve(ContactProblem<Dim>& p, const SolverSettings
   }
   constexpr unsigned char kCyclesBeforeLock = 3;  // see the local solve
   std::vector<unsigned char> openedWithImpulse(nContacts, 0);
-  constants.resize(nContacts);
-  for (int k = 0; k < nContacts; ++k) {
-    const auto& c = p.contacts[k];
-    constants[k].invWn = 1.0 / c.wn;
-    constants[k].invWt = 1.0 / c.wt;
-    if constexpr (Dim == 3) constants[k].basisFactor = detail::duffFactor(c.normal);
-  }
   report.converged = false;
   const bool nesterov = settings.acceleration == SolverSettings::Acceleration::nesterov;
   std::vector<LocalVec> previousImpulse;
@@ -200,19 +177,19 @@ template<int Dim> SolveReport solve(ContactProblem<Dim>& p, const SolverSettings
       if (!predictedClosed && c.impulse[0] > 0.0 && openedWithImpulse[k] < kCyclesBeforeLock) ++openedWithImpulse[k];
       const bool signorini = predictedClosed || openedWithImpulse[k] >= kCyclesBeforeLock;
       // W is diag(wn, wt, wt): the normal part decouples, then Coulomb in closed form
-      if (signorini) local[0] = std::max(0.0, (c.targetNormalVelocity - uFree[0]) * constants[k].invWn);
+      if (signorini) local[0] = std::max(0.0, (c.targetNormalVelocity - uFree[0]) * (1.0 / c.wn));
       bool tangential = frictional && local[0] > 0.0;
       for (int d = 1; d < Dim; ++d) tangential = tangential || c.impulse[d] != 0.0;
       std::array<VecT<Dim>, Dim - 1> tangent;
       if (tangential) {
-        tangent = constants[k].tangents(c);
+        tangent = c.tangents();
         const LocalVec u = relativeVelocity(A, B, c, tangent, true);
         for (int d = 1; d < Dim; ++d) uFree[d] = u[d] - c.wt * c.impulse[d];
       }
       if (frictional && local[0] > 0.0) {
         double tangentNorm2 = 0.0;
         for (int d = 1; d < Dim; ++d) {
-          local[d] = -uFree[d] * constants[k].invWt;  // sticking trial
+          local[d] = -uFree[d] * (1.0 / c.wt);  // sticking trial
           tangentNorm2 += local[d] * local[d];
         }
         const double limit = c.friction * local[0];
