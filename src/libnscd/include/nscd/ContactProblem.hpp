@@ -70,20 +70,12 @@ template<> inline std::array<Eigen::Vector2d, 1> tangentBasis<2>(const Eigen::Ve
   return {Eigen::Vector2d(-n.y(), n.x())};
 }
 
-namespace detail {
-// The basis in two parts, so that a caller that needs it many times (the NLGS
-// sweeps) can keep the one division, a = -1 / (sign(n_z) + n_z).
-inline double duffFactor(const Eigen::Vector3d& n) { return -1.0 / (std::copysign(1.0, n.z()) + n.z()); }
-inline std::array<Eigen::Vector3d, 2> duffBasis(const Eigen::Vector3d& n, double a) {
+template<> inline std::array<Eigen::Vector3d, 2> tangentBasis<3>(const Eigen::Vector3d& n) {
   const double sign = std::copysign(1.0, n.z());
+  const double a = -1.0 / (sign + n.z());
   const double b = n.x() * n.y() * a;
   const Eigen::Vector3d t1(1.0 + sign * n.x() * n.x() * a, sign * b, -sign * n.x());
   return {t1, n.cross(t1)};
-}
-}  // namespace detail
-
-template<> inline std::array<Eigen::Vector3d, 2> tangentBasis<3>(const Eigen::Vector3d& n) {
-  return detail::duffBasis(n, detail::duffFactor(n));
 }
 
 template<int Dim> struct ContactProblem {
