@@ -105,7 +105,8 @@ protected:
         List<vector> dragVelocities_;
 
         //- Of the last evolve: whether pressed contacts linked the grain to
-        //  a wall or a fixed grain in any sub-step
+        //  a wall in any sub-step (pressed: normal impulse above the contact
+        //  solver's tolerance times the largest)
         boolList held_;
 
         //- Of the last evolve: the fluid force on each grain, the explicit
