@@ -71,6 +71,7 @@ Foam::solidPhases::grains::grains
     clippedVolume_(0),
     solidVolumeError_(0),
     dragImbalance_(0),
+    aitken_(1),
     outerCorrector_(0),
     outerChange_(-1),
     stepStart_(clock::now()),
@@ -251,6 +252,85 @@ void Foam::solidPhases::grains::project()
 }
 
 
+void Foam::solidPhases::grains::relaxPressureForces
+(
+    List<vector>& force,
+    const UList<scalar>& alphaGrain
+)
+{
+    // First corrector of a step: the force as the fluid gives it (nothing is
+    // carried over from the previous step, so a restart is exact and one
+    // outer corrector is the plain staggered scheme)
+    if (outerCorrector_ == 0 || givenForce_.size() != force.size())
+    {
+        givenForce_ = force;
+        lastUpdate_.clear();
+        aitken_ = 1;
+        return;
+    }
+
+    const grainCloud& cloud = cloud_();
+    const scalar dt = mesh_.time().deltaTValue();
+    const label nSub = max(cloud.report().subSteps, label(1));
+    const scalar h = dt/nSub;
+
+    // The linearised update of each grain: the residual over 1 + gain
+    List<vector> update(force.size());
+    forAll(force, i)
+    {
+        update[i] = force[i] - givenForce_[i];
+
+        // A held grain passes no change of its force on to the fluid: the
+        // loop converges for it unrelaxed
+        if (cloud.held()[i] || !(betaLast_[i] > 0))
+        {
+            continue;
+        }
+        // phi: fraction of a change of the explicit force that the grain's
+        // mean drag over the step takes up, 1 - (1/n) sum_{j=1..n} a^j with
+        // a = m/(m + beta h); the fluid passes (1 - alpha)/alpha of that
+        // drag change back as pressure gradient (mixture momentum)
+        const scalar m = cloud.masses()[i];
+        const scalar a = m/(m + betaLast_[i]*h);
+        scalar aj = 1, sum = 0;
+        for (label j = 0; j < nSub; ++j)
+        {
+            aj *= a;
+            sum += aj;
+        }
+        const scalar phi = 1 - sum/nSub;
+        const scalar alpha = max(alphaGrain[i], SMALL);
+        update[i] /= 1 + (1 - alpha)/alpha*phi;
+    }
+
+    // Aitken's factor on the linearised updates (Irons and Tuck): corrects
+    // the linearisation from the last two updates
+    if (lastUpdate_.size() == update.size())
+    {
+        scalar num = 0, den = 0;
+        forAll(update, i)
+        {
+            const vector dUpdate = update[i] - lastUpdate_[i];
+            num += lastUpdate_[i] & dUpdate;
+            den += magSqr(dUpdate);
+        }
+        reduce(num, sumOp<scalar>());
+        reduce(den, sumOp<scalar>());
+        if (den > VSMALL)
+        {
+            aitken_ = min(max(-aitken_*num/den, aitkenMin_), aitkenMax_);
+        }
+    }
+
+    forAll(force, i)
+    {
+        force[i] = givenForce_[i] + aitken_*update[i];
+    }
+    givenForce_ = force;
+    lastUpdate_.transfer(update);
+}
+
+
 void Foam::solidPhases::grains::storeState()
 {
     cloud_->storeState();
@@ -305,6 +385,7 @@ void Foam::solidPhases::grains::correct
             betaLast_[i] = K*V;
             force[i] = -rho_*V*(gradPrghGrain[i] + g);
         }
+        relaxPressureForces(force, alphaGrain);
         cloud.setFluidForces(force, betaLast_, Ugrain);
         UgrainLast_ = Ugrain;
     }

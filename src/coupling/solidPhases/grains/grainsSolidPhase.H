@@ -63,6 +63,27 @@ Description
       and the outer loop would diverge.
     u*_i = U_i - D_i/b_i, so that b_i (u*_i - U_i) = -D_i.
 
+    Outer loop: the pressure-gradient force. It is explicit in the grain
+    step; a free grain much faster than the step (dt beta/m >> 1) turns a
+    change of it into drag (the fraction phi = 1 - (1/n) sum_{j=1..n} a^j),
+    which the fluid passes back to the grain as pressure gradient, times
+    (1 - alpha)/alpha (mixture momentum). For alpha < 1/2 (a dense bed) the
+    plain outer loop then cycles: a bed at 3 U_mf is given the held bed's
+    pressure gradient, is lifted, the fluid's gradient collapses, the bed
+    falls back. So from the second outer corrector of a step on, the force
+    given to a free grain is relaxed: F_k = F_k-1 + w (Fp_k - F_k-1)/(1 + g),
+    g = (1 - alpha) phi/alpha the linearised loop gain, Fp_k the force the
+    fluid gives, w Aitken's factor from the last two updates (1 in the
+    second corrector; bounded to [0.1, 2]). A held grain (cloud.held(),
+    pressed contacts to a wall counted only above the contact solver's
+    precision, GrainCloud.C) is not relaxed: it passes no change on to the
+    fluid. The first corrector gives the fluid's force unrelaxed, nothing is
+    carried over between steps: at the outer loop's fixed point the force is
+    exactly the fluid's, one outer corrector is the staggered scheme, and a
+    restart is exact. The log's `outer change` shows the convergence; a
+    dense bed that fluidises needs more outer correctors (tests/coupling/
+    packedBed: 10).
+
     Every step the solid volume on the mesh is compared with the sum of grain
     volumes, and clipping of alpha at alphaMin is counted (cells, smallest raw
     alpha, solid volume lost).
@@ -138,6 +159,20 @@ private:
         //- The fluid force on each grain from the last outer corrector
         List<vector> lastFluidForce_;
 
+        //- The pressure-gradient force given to each grain in the last
+        //  outer corrector (relaxed, see Description)
+        List<vector> givenForce_;
+
+        //- The linearised update of the given forces in the last corrector
+        List<vector> lastUpdate_;
+
+        //- Aitken's factor on the updates in the current step
+        scalar aitken_;
+
+        //- Bounds of Aitken's factor
+        static constexpr scalar aitkenMin_ = 0.1;
+        static constexpr scalar aitkenMax_ = 2;
+
         //- Correctors of the current step so far
         label outerCorrector_;
 
@@ -156,6 +191,14 @@ private:
 
     //- alpha, Us, Kd, UsDrag from the cloud
     void project();
+
+    //- Relax the grains' pressure-gradient forces across the outer
+    //  correctors of a step (see Description)
+    void relaxPressureForces
+    (
+        List<vector>& force,
+        const UList<scalar>& alphaGrain
+    );
 
     static scalar seconds(const clock::time_point& since);
 
