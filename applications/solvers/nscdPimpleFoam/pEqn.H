@@ -21,11 +21,16 @@ if (p_rgh.needReference())
     adjustPhi(phiHbyA, U, p_rgh);
 }
 
-// Explicit drag as a face flux: balances the pressure gradient face by face
+// Explicit drag as a face force times rAUf, like the pressure gradient: it
+// balances the pressure gradient face by face, and the reconstructed U
+// (below) gets the face forces themselves. flux(rAU Kd UsDrag) would hand a
+// free cell's drag to a held neighbour scaled by rAU/rAUf (1e-3 across a
+// bed's held/free boundary): the fluid's momentum would not balance the
+// grains' fluid force
 tmp<surfaceScalarField> phiForces;
 if (solid->active())
 {
-    phiForces = fvc::flux(rAU*solid->Kd()*solid->UsDrag());
+    phiForces = rAUf*fvc::flux(solid->Kd()*solid->UsDrag());
     phiHbyA += phiForces();
 
     // On fixed-velocity patches other than walls (inlets) give
