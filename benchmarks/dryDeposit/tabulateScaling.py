@@ -42,22 +42,23 @@ for dim in (3, 2):
         print("## %dD, %s\n" % (dim, title))
         print("| N | layers | footprint | CPU us/grain-step, median (range; repeats) | wall us/grain-step, median "
               "| NLGS sweeps/step | contacts max | detection share | peak RSS - baseline per grain (B) "
-              "| CPU cost / N=1e3 |")
-        print("|---|---|---|---|---|---|---|---|---|---|")
+              "| the same, warm baseline (B) | CPU cost / N=1e3 |")
+        print("|---|---|---|---|---|---|---|---|---|---|---|")
         rows = []
         for n in (1000, 10000, 100000):
             v = read("depth_%dd_%d" % (dim, n)) if (n == 1000 or series == "depth") else read(
                 "%s_%dd_%d" % (series, dim, n))
             if v is None:
-                print("| %d | failed or not run | | | | | | | | |" % n)
+                print("| %d | failed or not run | | | | | | | | | |" % n)
                 continue
             ratio = float(v["window_cpu_us_per_grain_step"]) / float(base["window_cpu_us_per_grain_step"]) \
                 if base else float("nan")
             foot = v["nx"] + ("x" + v["nx"] if dim == 3 else "")
-            print("| %s | %s | %s | %.3g (%.3g-%.3g; %d) | %.3g | %.0f | %s | %.2f | %.0f | %.2fx |" % (
+            print("| %s | %s | %s | %.3g (%.3g-%.3g; %d) | %.3g | %.0f | %s | %.2f | %.0f | %s | %.2fx |" % (
                 v["n"], v["layers"], foot, float(v["window_cpu_us_per_grain_step"]), v["cpu_min"], v["cpu_max"],
                 v["repeats"],
                 float(v["window_us_per_grain_step"]), float(v["window_nlgs_mean"]), v["contacts_max"],
-                float(v["window_share_detection"]), float(v["bytes_per_grain"]), ratio))
+                float(v["window_share_detection"]), float(v["bytes_per_grain"]),
+                "%.0f" % float(v["bytes_per_grain_warm"]) if "bytes_per_grain_warm" in v else "n/a", ratio))
             rows.append(v)
         print()
