@@ -50,6 +50,17 @@ def machine():
         platform.system(), platform.machine(), cpu_model(), os.cpu_count(), open("/proc/loadavg").read().split()[:3])
 
 
+def libnscd_line(prefix, project):
+    """The libnscd install a results file was made with: prefix, md5 of the library, git HEAD."""
+    return "`%s` (libnscd.so md5 %s); project git HEAD %s%s" % (
+        prefix, sh("md5sum '%s/lib/libnscd.so' | cut -c1-12" % prefix), git_head(project),
+        " (src/libnscd has uncommitted changes)" if sh("git -C '%s' status --porcelain src/libnscd" % project) else "")
+
+
+def liggghts_version():
+    return sh("dpkg-query -W -f='${Package} ${Version}' liggghts")
+
+
 def nscd_run(runs, name):
     """The driver's log runs/name.log, with the load averages of runs/name.load."""
     r = keyvalues(os.path.join(runs, name + ".log"))

@@ -3,7 +3,7 @@
 import os
 import platform
 
-from depositLogs import f, liggghts_run, nscd_run, cpu_model, sh
+from depositLogs import cpu_model, f, libnscd_line, liggghts_run, liggghts_version, nscd_run, sh
 
 E = os.environ
 runs = E["DEPOSIT_RUNS"]
@@ -26,11 +26,8 @@ print("- date: %s (runs took %s s wall)" % (E["DEPOSIT_START"], E["DEPOSIT_ELAPS
 print("- command: `%s`" % E["DEPOSIT_COMMAND"])
 print("- machine: %s; CPU: %s; nproc %s; load average at the end: %s" % (
     " ".join(platform.uname()[i] for i in (0, 2, 4)), cpu_model(), os.cpu_count(), sh("cut -d' ' -f1-3 /proc/loadavg")))
-print("- libnscd: `%s` (libnscd.so md5 %s); project git HEAD %s%s" % (
-    E["DEPOSIT_LIBNSCD"], sh("md5sum '%s/lib/libnscd.so' | cut -c1-12" % E["DEPOSIT_LIBNSCD"]),
-    sh("git -C '%s' rev-parse --short HEAD" % project),
-    " (src/libnscd has uncommitted changes)" if sh("git -C '%s' status --porcelain src/libnscd" % project) else ""))
-print("- LIGGGHTS: %s" % sh("dpkg-query -W -f='${Package} ${Version}' liggghts"))
+print("- libnscd: %s" % libnscd_line(E["DEPOSIT_LIBNSCD"], project))
+print("- LIGGGHTS: %s" % liggghts_version())
 print("- parameters: %s" % E["DEPOSIT_PARAMS"])
 print("- one case at a time under `nice -n 10` (both engines single-threaded): for each N the libnscd 3D deposit "
       "and then the LIGGGHTS deposit of the same grains, back to back in this invocation; then the 2D cases. "
