@@ -40,68 +40,6 @@ namespace
 
 using namespace Foam;
 
-// Per stable id: whether a chain of pressed contacts links the grain to a
-// wall (libnscd System::heldGrains, but a contact counts as pressed only if
-// its normal impulse exceeds the contact solver's precision, tolerance x the
-// largest normal impulse: a bed lifted as a block along frictional side
-// walls has round-off impulses there, 1e-11 of the largest, that would make
-// it held). The coupling makes no fixed grains.
-template<int Dim>
-std::vector<char> pressedToWalls(const nscd::System<Dim>& sys)
-{
-    const std::vector<nscd::ContactInfo<Dim>> contacts = sys.contacts();
-    const int n = sys.numGrains();
-    double largest = 0;
-    for (const auto& c : contacts)
-    {
-        largest = std::max(largest, double(c.impulse[0]));
-    }
-    const double pressed = sys.settings().solver.tolerance*largest;
-
-    // union-find over the stable ids plus one node (n) for all walls
-    std::vector<int> parent(n + 1);
-    for (int k = 0; k <= n; ++k)
-    {
-        parent[k] = k;
-    }
-    auto root = [&parent](int k)
-    {
-        while (parent[k] != k)
-        {
-            k = parent[k] = parent[parent[k]];
-        }
-        return k;
-    };
-    for (const auto& c : contacts)
-    {
-        if (!(c.impulse[0] > pressed))
-        {
-            continue;
-        }
-        const int ra = root(c.grain);
-        const int rb = root(c.otherGrain >= 0 ? c.otherGrain : n);
-        if (ra == rb)
-        {
-            continue;
-        }
-        // the walls stay the root of their cluster
-        if (ra == n)
-        {
-            parent[rb] = n;
-        }
-        else
-        {
-            parent[ra] = rb;
-        }
-    }
-    std::vector<char> held(n, 0);
-    for (int id = 0; id < n; ++id)
-    {
-        held[id] = root(id) == n;
-    }
-    return held;
-}
-
 template<int Dim>
 nscd::VecT<Dim> toEngine(const vector& v)
 {
@@ -1048,7 +986,7 @@ void Foam::GrainCloud<Dim>::evolve(const scalar deltaT)
             dragVelocities_[ids[k]] +=
                 fromEngine<Dim>(grains.velocity[k], 0)/scalar(nSub);
         }
-        const std::vector<char> held = pressedToWalls(sys);
+        const std::vector<char> held = sys.heldGrains();
         forAll(held_, id)
         {
             held_[id] = held_[id] || held[id];

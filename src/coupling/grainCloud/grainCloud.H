@@ -105,8 +105,8 @@ protected:
         List<vector> dragVelocities_;
 
         //- Of the last evolve: whether pressed contacts linked the grain to
-        //  a wall in any sub-step (pressed: normal impulse above the contact
-        //  solver's tolerance times the largest)
+        //  a wall in any sub-step (libnscd System::heldGrains: pressed means a
+        //  normal impulse above the contact solver's tolerance times the largest)
         boolList held_;
 
         //- Of the last evolve: the fluid force on each grain, the explicit

@@ -606,8 +606,14 @@ template<int Dim> std::vector<char> System<Dim>::heldGrains() const {
     while (parent[k] != k) k = parent[k] = parent[parent[k]];
     return k;
   };
+  // pressed: a normal impulse above the solver's precision (tolerance x the largest
+  // one); a bed lifted as a block along frictional side walls keeps round-off
+  // impulses there, 1e-11 of the largest, that must not make it held
+  double largest = 0.0;
+  for (const auto& c : problem_.contacts) largest = std::max(largest, c.impulse[0]);
+  const double pressed = settings_.solver.tolerance * largest;
   for (const auto& c : problem_.contacts) {
-    if (!(c.impulse[0] > 0.0)) continue;
+    if (!(c.impulse[0] > pressed)) continue;
     const int ra = root(c.a), rb = root(c.b >= n ? n : c.b);
     if (ra == rb) continue;
     // the ground stays the root of its cluster

@@ -157,7 +157,8 @@ template<int Dim> class System {
   const Grains<Dim>& grains() const { return grains_; }   // current (spatial) order
   std::vector<ContactInfo<Dim>> contacts() const;         // contacts of the last step
   // Per stable id: whether the grain was held, in the last step, by a wall or a
-  // fixed grain through a chain of contacts carrying a normal impulse (its
+  // fixed grain through a chain of pressed contacts, i.e. with a normal impulse
+  // above the solver's precision, tolerance x the largest normal impulse (its
   // cluster of pressed contacts reaches a wall or a fixed grain; fixed grains
   // count as held). A coupled fluid linearises the drag of held and of free
   // grains differently.
