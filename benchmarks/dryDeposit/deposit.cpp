@@ -265,6 +265,17 @@ nscd::SolverSettings::SweepOrder sweepOrder(const std::string& name) {
   throw std::runtime_error("unknown --sweep '" + name + "' (forward, backward, symmetric)");
 }
 
+// The deposit's step settings from the options (the warm-up uses the same).
+nscd::StepSettings stepSettings(const Options& o) {
+  nscd::StepSettings settings;
+  settings.solver.tolerance = o.tol;
+  settings.solver.maxIterations = o.maxIter;
+  if (!o.start.empty()) settings.overlapTolerance = 1e-2;
+  if (!o.accel.empty()) settings.solver.acceleration = acceleration(o.accel);
+  if (!o.sweep.empty()) settings.solver.sweepOrder = sweepOrder(o.sweep);
+  return settings;
+}
+
 // --replay: solve a dumped problem with plain and accelerated NLGS to the same
 // tolerance, interleaved rounds, median times; then one plain sweep on each
 // solution as a common check of how converged it is.
@@ -383,11 +394,7 @@ template<int Dim> int replay(const Options& o) {
 // deposit never touches (they would then inflate the peak of the run itself).
 template<int Dim> void warmUp(const Options& o, const std::vector<std::vector<double>>& rows) {
   using Vec = nscd::VecT<Dim>;
-  nscd::StepSettings settings;
-  settings.solver.tolerance = o.tol;
-  settings.solver.maxIterations = o.maxIter;
-  if (!o.start.empty()) settings.overlapTolerance = 1e-2;  // as run()
-  nscd::System<Dim> sys(settings);
+  nscd::System<Dim> sys(stepSettings(o));
   const int glass = sys.addMaterial(kDensity);
   sys.setContactLaw(glass, glass, o.mu, 0.0);
   for (std::size_t k = 0; k < std::min<std::size_t>(64, rows.size()); ++k) {
@@ -411,13 +418,7 @@ template<int Dim> int run(const Options& o, const Geometry& g, const std::vector
   const long rss0Warm = maxRssKiB();
   const auto wall0 = std::chrono::steady_clock::now();
 
-  nscd::StepSettings settings;
-  settings.solver.tolerance = o.tol;
-  settings.solver.maxIterations = o.maxIter;
-  if (!o.start.empty()) settings.overlapTolerance = 1e-2;
-  if (!o.accel.empty()) settings.solver.acceleration = acceleration(o.accel);
-  if (!o.sweep.empty()) settings.solver.sweepOrder = sweepOrder(o.sweep);
-  nscd::System<Dim> sys(settings);
+  nscd::System<Dim> sys(stepSettings(o));
   const int glass = sys.addMaterial(kDensity);
   sys.setContactLaw(glass, glass, o.mu, 0.0);
   for (const auto& row : rows) {

@@ -114,7 +114,7 @@ template<int Dim> bool PairCandidates<Dim>::update(const Vec* x, const double* r
 
   m.alertInUse = wanted;
   m.reference.assign(x, x + n);
-  std::vector<GrainPair<Dim>> pairs_;
+  std::vector<GrainPair<Dim>> pairs;
   const Vec period = m.hi - m.lo;
   const double reach = m.alertInUse + m.skin;
   for (int i = 0; i < n; ++i)
@@ -127,9 +127,9 @@ template<int Dim> bool PairCandidates<Dim>::update(const Vec* x, const double* r
           d[a] += image[a] * period[a];
         }
       const double reachIJ = r[i] + r[j] + reach;
-      if (d.squaredNorm() <= reachIJ * reachIJ) pairs_.push_back(GrainPair<Dim>{i, j, image});
+      if (d.squaredNorm() <= reachIJ * reachIJ) pairs.push_back(GrainPair<Dim>{i, j, image});
     }
-  packed_.assign(pairs_);
+  packed_.assign(pairs);
   ++rebuilds_;
   return true;
 }
