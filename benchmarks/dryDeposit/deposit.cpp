@@ -26,6 +26,8 @@
 //       SolverSettings::acceleration (default nesterov, the library's; none: plain NLGS).
 //   deposit ... --sweep forward|backward|symmetric
 //       SolverSettings::sweepOrder (default: the library's).
+//   deposit ... --block N
+//       SolverSettings::nesterovBlockContacts (default: the library's; 0: one block).
 //   deposit --dim 3 --replay FILE [--tol 1e-4] [--max-iter N] [--ref-tol 1e-10] [--ref-max-iter N]
 //       solves a dumped problem with plain and Nesterov-accelerated NLGS to --tol
 //       (3 interleaved rounds, median CPU) and compares both with a reference solution.
@@ -79,6 +81,7 @@ struct Options {
   std::vector<long> dumpSteps;  // --dump-step K (repeatable): write step K's contact problem to DUMP.K
   std::string accel;  // --accel none|nesterov: SolverSettings::acceleration (empty: the library's default)
   std::string sweep;  // --sweep forward|backward|symmetric: SolverSettings::sweepOrder (empty: the library's)
+  int block = -1;     // --block N: SolverSettings::nesterovBlockContacts (negative: the library's)
   double refTol = 1e-10;    // --ref-tol: tolerance of the --replay reference solution
   int refMaxIter = 200000;  // --ref-max-iter: its sweep cap
   bool initOnly = false;
@@ -273,6 +276,7 @@ nscd::StepSettings stepSettings(const Options& o) {
   if (!o.start.empty()) settings.overlapTolerance = 1e-2;
   if (!o.accel.empty()) settings.solver.acceleration = acceleration(o.accel);
   if (!o.sweep.empty()) settings.solver.sweepOrder = sweepOrder(o.sweep);
+  if (o.block >= 0) settings.solver.nesterovBlockContacts = o.block;
   return settings;
 }
 
@@ -359,6 +363,7 @@ template<int Dim> int replay(const Options& o) {
       s.tolerance = o.tol;
       s.maxIterations = o.maxIter;
       s.acceleration = acceleration(names[m]);
+      if (o.block >= 0) s.nesterovBlockContacts = o.block;
       const double c0 = cpuSeconds();
       reports[m] = nscd::solveNlgs(p, s);
       times[m].push_back(cpuSeconds() - c0);
@@ -588,6 +593,7 @@ Options parse(int argc, char** argv) {
     else if (a == "--replay") o.replay = next();
     else if (a == "--accel") o.accel = next();
     else if (a == "--sweep") o.sweep = next();
+    else if (a == "--block") o.block = std::stoi(next());
     else if (a == "--ref-tol") o.refTol = std::stod(next());
     else if (a == "--ref-max-iter") o.refMaxIter = std::stoi(next());
     else if (a == "--init-only") o.initOnly = true;

@@ -74,6 +74,24 @@ inline void applyImpulse(SolverBody<Dim>& A, SolverBody<Dim>& B, const typename 
   }
 }
 
+// Applies the local impulse sign * dP at one body's contact point (sign +1 for b,
+// -1 for a; a's lever is leverA).
+template<int Dim>
+inline void applyImpulseToBody(SolverBody<Dim>& body, double sign, double lever,
+                               const typename ContactProblem<Dim>::Contact& c,
+                               const std::array<VecT<Dim>, Dim - 1>& tangent,
+                               const typename ContactProblem<Dim>::LocalVec& dP) {
+  VecT<Dim> global = dP[0] * c.normal;
+  for (int k = 1; k < Dim; ++k) global += dP[k] * tangent[k - 1];
+  body.v += (sign * body.invMass) * global;
+  if constexpr (Dim == 2) {
+    body.w -= lever * body.invInertia * dP[1];
+  } else {
+    const Eigen::Vector3d nCrossP = dP[1] * tangent[1] - dP[2] * tangent[0];
+    body.w -= (lever * body.invInertia) * nCrossP;
+  }
+}
+
 }  // namespace
 
 namespace {
@@ -120,24 +138,63 @@ template<int Dim> SolveReport solve(ContactProblem<Dim>& p, const SolverSettings
     VecT<Dim> v;
     AngVecT<Dim> w;
   };
+  // Nesterov's blocks (SolverSettings::nesterovBlockContacts): runs of consecutive
+  // contacts, each with its own sequence and restart test.
+  constexpr int kAutomaticBlockContacts = Dim == 2 ? 2048 : 0;  // see SolverSettings
+  const int requestedBlock =
+      settings.nesterovBlockContacts < 0 ? kAutomaticBlockContacts : settings.nesterovBlockContacts;
+  const int blockSize = requestedBlock > 0 ? std::min(requestedBlock, nContacts) : nContacts;
+  const int nBlocks = (nContacts + blockSize - 1) / blockSize;
+  auto blockEnd = [&](int blk) { return std::min(nContacts, (blk + 1) * blockSize); };
   // Only the movable bodies that some contact touches change during the solve, so
   // only they are extrapolated: while the first layers land, most grains of a
   // deposit have no contact, and a pass over all bodies every sweep cost more than
-  // the contacts' updates.
-  std::vector<int> movedBodies;
+  // the contacts' updates. A body is extrapolated with the factor of its home block,
+  // the block of its first contact (movedBodies[movedBegin[blk] .. movedBegin[blk + 1]]).
+  // The velocities are affine in the impulses, so a contact of another block adds
+  // its impulse step times the difference of the two blocks' factors to that body:
+  // crossContacts lists those contacts and the home blocks of their bodies.
+  std::vector<int> movedBodies, movedBegin(nBlocks + 1, 0);
+  struct CrossContact {
+    int contact;
+    int homeA, homeB;  // the home blocks of a and b; -1 where it is the contact's own block
+  };
+  std::vector<CrossContact> crossContacts;
   std::vector<BodyVelocity> previousBodies;
   if (nesterov) {
     previousImpulse.resize(nContacts);
     for (int k = 0; k < nContacts; ++k) previousImpulse[k] = p.contacts[k].impulse;
-    std::vector<unsigned char> touched(nBodies, 0);
-    for (const auto& c : p.contacts) touched[c.a] = touched[c.b] = 1;
+    constexpr int kUntouched = -1;
+    std::vector<int> homeBlock(nBodies, kUntouched);
+    for (int blk = 0; blk < nBlocks; ++blk)
+      for (int k = blk * blockSize; k < blockEnd(blk); ++k)
+        for (const int body : {p.contacts[k].a, p.contacts[k].b})
+          if (homeBlock[body] == kUntouched && (bodies[body].invMass > 0.0 || bodies[body].invInertia > 0.0))
+            homeBlock[body] = blk;
     for (int k = 0; k < nBodies; ++k)
-      if (touched[k] && (bodies[k].invMass > 0.0 || bodies[k].invInertia > 0.0)) movedBodies.push_back(k);
+      if (homeBlock[k] != kUntouched) ++movedBegin[homeBlock[k] + 1];
+    for (int blk = 0; blk < nBlocks; ++blk) movedBegin[blk + 1] += movedBegin[blk];
+    movedBodies.resize(movedBegin[nBlocks]);
+    std::vector<int> fill(movedBegin.begin(), movedBegin.end() - 1);
+    for (int k = 0; k < nBodies; ++k)
+      if (homeBlock[k] != kUntouched) movedBodies[fill[homeBlock[k]]++] = k;
+    for (int blk = 0; blk < nBlocks; ++blk)
+      for (int k = blk * blockSize; k < blockEnd(blk); ++k) {
+        auto other = [&](int body) {
+          return homeBlock[body] == kUntouched || homeBlock[body] == blk ? -1 : homeBlock[body];
+        };
+        const int homeA = other(p.contacts[k].a), homeB = other(p.contacts[k].b);
+        if (homeA >= 0 || homeB >= 0) crossContacts.push_back(CrossContact{k, homeA, homeB});
+      }
     previousBodies.reserve(movedBodies.size());
     for (int k : movedBodies) previousBodies.push_back(BodyVelocity{bodies[k].v, bodies[k].w});
   }
-  double tNesterov = 1.0, previousChange = std::numeric_limits<double>::infinity();
-  double beta = 0.0;                 // Nesterov's factor of the last extrapolation
+  struct NesterovBlock {
+    double t = 1.0, previousChange = std::numeric_limits<double>::infinity();
+    double beta = 0.0;        // factor of the last extrapolation
+    double changeNorm = 0.0;  // of the current sweep
+  };
+  std::vector<NesterovBlock> blocks(nesterov ? nBlocks : 0);
   bool extrapolateImpulses = false;  // the impulses' step is pending (see the sweep)
   for (int iter = 1; iter <= settings.maxIterations; ++iter) {
     double changeNorm = 0.0, impulseNorm = 0.0;
@@ -145,78 +202,86 @@ template<int Dim> SolveReport solve(ContactProblem<Dim>& p, const SolverSettings
     int closed = 0;
     const bool backward = settings.sweepOrder == SolverSettings::SweepOrder::backward ||
                           (settings.sweepOrder == SolverSettings::SweepOrder::symmetric && iter % 2 == 0);
-    for (int visit = 0; visit < nContacts; ++visit) {
-      const int k = backward ? nContacts - 1 - visit : visit;
-      auto& c = p.contacts[k];
-      if (extrapolateImpulses) {
-        // Nesterov's step for this contact's impulse, taken here rather than in a
-        // pass of its own after the last sweep: the local solve reads no other
-        // contact's impulse, so the arithmetic is the same, and the contacts are
-        // streamed through the cache once per sweep instead of twice.
-        const LocalVec current = c.impulse;
-        c.impulse = current + beta * (current - previousImpulse[k]);
-        previousImpulse[k] = current;
-      }
-      const bool frictional = c.friction > 0.0;
-      SolverBody<Dim>& A = bodies[c.a];
-      SolverBody<Dim>& B = bodies[c.b];
-      // velocity this contact would see without its own impulse; the normal part
-      // first: an open contact without a tangential impulse needs nothing else
-      // (no tangent basis, no spin), and while layers land most contacts are open
-      LocalVec uFree = relativeVelocity(A, B, c, {}, false);
-      uFree[0] -= c.wn * c.impulse[0];
+    for (int blockVisit = 0; blockVisit < nBlocks; ++blockVisit) {
+      const int blk = backward ? nBlocks - 1 - blockVisit : blockVisit;
+      const int first = blk * blockSize, count = blockEnd(blk) - first;
+      const double beta = nesterov ? blocks[blk].beta : 0.0;
+      double blockChange = 0.0;
+      for (int visit = 0; visit < count; ++visit) {
+        const int k = first + (backward ? count - 1 - visit : visit);
+        auto& c = p.contacts[k];
+        if (extrapolateImpulses) {
+          // Nesterov's step for this contact's impulse, taken here rather than in a
+          // pass of its own after the last sweep: the local solve reads no other
+          // contact's impulse, so the arithmetic is the same, and the contacts are
+          // streamed through the cache once per sweep instead of twice.
+          const LocalVec current = c.impulse;
+          c.impulse = current + beta * (current - previousImpulse[k]);
+          previousImpulse[k] = current;
+        }
+        const bool frictional = c.friction > 0.0;
+        SolverBody<Dim>& A = bodies[c.a];
+        SolverBody<Dim>& B = bodies[c.b];
+        // velocity this contact would see without its own impulse; the normal part
+        // first: an open contact without a tangential impulse needs nothing else
+        // (no tangent basis, no spin), and while layers land most contacts are open
+        LocalVec uFree = relativeVelocity(A, B, c, {}, false);
+        uFree[0] -= c.wn * c.impulse[0];
 
-      LocalVec local = LocalVec::Zero();
-      // The predicted-gap test is discontinuous in the other contacts' impulses, and
-      // NLGS can cycle on it: in a 3D deposit (N = 1e5) a grain between a neighbour
-      // and the floor 3 um away switched the two contacts on and off in turn, every
-      // sweep, up to the sweep cap, in 5 of 60 steps. So a contact that the test has
-      // opened kCyclesBeforeLock times while it carried an impulse keeps the
-      // Signorini law for the rest of the solve (its impulse can still go to zero).
-      const bool predictedClosed = c.gapAtTheta + p.hTheta * uFree[0] <= 0.0;
-      if (!predictedClosed && c.impulse[0] > 0.0 && openedWithImpulse[k] < kCyclesBeforeLock) ++openedWithImpulse[k];
-      const bool signorini = predictedClosed || openedWithImpulse[k] >= kCyclesBeforeLock;
-      // W is diag(wn, wt, wt): the normal part decouples, then Coulomb in closed form
-      if (signorini) local[0] = std::max(0.0, (c.targetNormalVelocity - uFree[0]) * (1.0 / c.wn));
-      bool tangential = frictional && local[0] > 0.0;
-      for (int d = 1; d < Dim; ++d) tangential = tangential || c.impulse[d] != 0.0;
-      std::array<VecT<Dim>, Dim - 1> tangent;
-      if (tangential) {
-        tangent = c.tangents();
-        const LocalVec u = relativeVelocity(A, B, c, tangent, true);
-        for (int d = 1; d < Dim; ++d) uFree[d] = u[d] - c.wt * c.impulse[d];
-      }
-      if (frictional && local[0] > 0.0) {
-        double tangentNorm2 = 0.0;
+        LocalVec local = LocalVec::Zero();
+        // The predicted-gap test is discontinuous in the other contacts' impulses, and
+        // NLGS can cycle on it: in a 3D deposit (N = 1e5) a grain between a neighbour
+        // and the floor 3 um away switched the two contacts on and off in turn, every
+        // sweep, up to the sweep cap, in 5 of 60 steps. So a contact that the test has
+        // opened kCyclesBeforeLock times while it carried an impulse keeps the
+        // Signorini law for the rest of the solve (its impulse can still go to zero).
+        const bool predictedClosed = c.gapAtTheta + p.hTheta * uFree[0] <= 0.0;
+        if (!predictedClosed && c.impulse[0] > 0.0 && openedWithImpulse[k] < kCyclesBeforeLock) ++openedWithImpulse[k];
+        const bool signorini = predictedClosed || openedWithImpulse[k] >= kCyclesBeforeLock;
+        // W is diag(wn, wt, wt): the normal part decouples, then Coulomb in closed form
+        if (signorini) local[0] = std::max(0.0, (c.targetNormalVelocity - uFree[0]) * (1.0 / c.wn));
+        bool tangential = frictional && local[0] > 0.0;
+        for (int d = 1; d < Dim; ++d) tangential = tangential || c.impulse[d] != 0.0;
+        std::array<VecT<Dim>, Dim - 1> tangent;
+        if (tangential) {
+          tangent = c.tangents();
+          const LocalVec u = relativeVelocity(A, B, c, tangent, true);
+          for (int d = 1; d < Dim; ++d) uFree[d] = u[d] - c.wt * c.impulse[d];
+        }
+        if (frictional && local[0] > 0.0) {
+          double tangentNorm2 = 0.0;
+          for (int d = 1; d < Dim; ++d) {
+            local[d] = -uFree[d] * (1.0 / c.wt);  // sticking trial
+            tangentNorm2 += local[d] * local[d];
+          }
+          const double limit = c.friction * local[0];
+          if (tangentNorm2 > limit * limit) {
+            const double scale = limit / std::sqrt(tangentNorm2);  // slide against u_t
+            for (int d = 1; d < Dim; ++d) local[d] *= scale;
+          }
+        }
+        if (omega != 1.0) local = omega * local + (1.0 - omega) * c.impulse;
+        const LocalVec dP = local - c.impulse;
+        const bool statusChanges = (local[0] > 0.0) != (c.impulse[0] > 0.0);
+        closed += local[0] > 0.0;
+        // While layers land, most contacts are open (within the alert distance but
+        // apart at the end of the step) and stay at P = 0 sweep after sweep; leaving
+        // their bodies alone then saves ~15 % of a sweep (dry deposit, 78 % open), and
+        // the result is the same since only a zero would have been added.
+        if ((dP.array() != 0.0).any()) applyImpulse(A, B, c, tangent, dP, tangential);
+        c.impulse = local;
+
+        double change = c.wn * dP[0] * dP[0], size = c.wn * local[0] * local[0];
         for (int d = 1; d < Dim; ++d) {
-          local[d] = -uFree[d] * (1.0 / c.wt);  // sticking trial
-          tangentNorm2 += local[d] * local[d];
+          change += c.wt * dP[d] * dP[d];
+          size += c.wt * local[d] * local[d];
         }
-        const double limit = c.friction * local[0];
-        if (tangentNorm2 > limit * limit) {
-          const double scale = limit / std::sqrt(tangentNorm2);  // slide against u_t
-          for (int d = 1; d < Dim; ++d) local[d] *= scale;
-        }
+        changeNorm += change;
+        blockChange += change;
+        impulseNorm += size;
+        if (statusChanges) largestStatusChange = std::max(largestStatusChange, change);
       }
-      if (omega != 1.0) local = omega * local + (1.0 - omega) * c.impulse;
-      const LocalVec dP = local - c.impulse;
-      const bool statusChanges = (local[0] > 0.0) != (c.impulse[0] > 0.0);
-      closed += local[0] > 0.0;
-      // While layers land, most contacts are open (within the alert distance but
-      // apart at the end of the step) and stay at P = 0 sweep after sweep; leaving
-      // their bodies alone then saves ~15 % of a sweep (dry deposit, 78 % open), and
-      // the result is the same since only a zero would have been added.
-      if ((dP.array() != 0.0).any()) applyImpulse(A, B, c, tangent, dP, tangential);
-      c.impulse = local;
-
-      double change = c.wn * dP[0] * dP[0], size = c.wn * local[0] * local[0];
-      for (int d = 1; d < Dim; ++d) {
-        change += c.wt * dP[d] * dP[d];
-        size += c.wt * local[d] * local[d];
-      }
-      changeNorm += change;
-      impulseNorm += size;
-      if (statusChanges) largestStatusChange = std::max(largestStatusChange, change);
+      if (nesterov) blocks[blk].changeNorm = blockChange;
     }
     report.iterations = iter;
     report.residual = impulseNorm > 0.0 ? std::sqrt(changeNorm / impulseNorm) : (changeNorm > 0.0 ? 1.0 : 0.0);
@@ -229,24 +294,44 @@ template<int Dim> SolveReport solve(ContactProblem<Dim>& p, const SolverSettings
       break;
     }
     if (nesterov) {
-      beta = 0.0;
-      if (changeNorm > previousChange) {
-        tNesterov = 1.0;  // restart
-      } else {
-        const double tNext = 0.5 * (1.0 + std::sqrt(1.0 + 4.0 * tNesterov * tNesterov));
-        beta = (tNesterov - 1.0) / tNext;
-        tNesterov = tNext;
+      for (NesterovBlock& block : blocks) {
+        block.beta = 0.0;
+        if (block.changeNorm > block.previousChange) {
+          block.t = 1.0;  // restart
+        } else {
+          const double tNext = 0.5 * (1.0 + std::sqrt(1.0 + 4.0 * block.t * block.t));
+          block.beta = (block.t - 1.0) / tNext;
+          block.t = tNext;
+        }
+        block.previousChange = block.changeNorm;
       }
-      previousChange = changeNorm;
-      extrapolateImpulses = true;  // with this beta, in the next sweep
-      for (std::size_t m = 0; m < movedBodies.size(); ++m) {
-        SolverBody<Dim>& b = bodies[movedBodies[m]];
-        const VecT<Dim> v = b.v;
-        const AngVecT<Dim> w = b.w;
-        b.v = v + beta * (v - previousBodies[m].v);
-        b.w = w + beta * (w - previousBodies[m].w);
-        previousBodies[m].v = v;
-        previousBodies[m].w = w;
+      extrapolateImpulses = true;  // with these factors, in the next sweep
+      for (int blk = 0; blk < nBlocks; ++blk) {
+        const double beta = blocks[blk].beta;
+        for (int m = movedBegin[blk]; m < movedBegin[blk + 1]; ++m) {
+          SolverBody<Dim>& b = bodies[movedBodies[m]];
+          const VecT<Dim> v = b.v;
+          const AngVecT<Dim> w = b.w;
+          b.v = v + beta * (v - previousBodies[m].v);
+          b.w = w + beta * (w - previousBodies[m].w);
+          previousBodies[m].v = v;
+          previousBodies[m].w = w;
+        }
+      }
+      // a body's contacts of other blocks than its home: the difference of the factors
+      for (const CrossContact& cross : crossContacts) {
+        const auto& c = p.contacts[cross.contact];
+        const double beta = blocks[cross.contact / blockSize].beta;
+        const LocalVec step = c.impulse - previousImpulse[cross.contact];
+        const std::array<VecT<Dim>, Dim - 1> tangent = c.tangents();
+        if (cross.homeA >= 0 && beta != blocks[cross.homeA].beta) {
+          const LocalVec correction = (beta - blocks[cross.homeA].beta) * step;
+          applyImpulseToBody(bodies[c.a], -1.0, c.leverA, c, tangent, correction);
+        }
+        if (cross.homeB >= 0 && beta != blocks[cross.homeB].beta) {
+          const LocalVec correction = (beta - blocks[cross.homeB].beta) * step;
+          applyImpulseToBody(bodies[c.b], 1.0, c.leverB, c, tangent, correction);
+        }
       }
     }
   }

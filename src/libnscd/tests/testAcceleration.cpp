@@ -4,7 +4,9 @@
 // contact law (Signorini-Newton, Coulomb cone, sliding against the slip), in 2D
 // with the same end-of-step velocities as plain NLGS; on a tower at rest it gives
 // the static impulses k m g h. Every sweep order (SolverSettings::sweepOrder)
-// converges to a solution of the contact law.
+// converges to a solution of the contact law. With Nesterov per block of contacts
+// (SolverSettings::nesterovBlockContacts) the end-of-step velocities stay those of
+// the impulses (free velocity + W P, to round-off) and solve the contact law.
 #include "nscdTestUtil.hpp"
 
 #include <gtest/gtest.h>
@@ -185,6 +187,76 @@ template<int Dim> void checkSweepOrders() {
   }
 }
 
+// The velocities that the impulses of a solved problem give, from the unsolved
+// problem's free velocities, against the solver's own: they must agree to round-off
+// whatever the solver extrapolated on the way (Nesterov's steps are affine in the
+// impulses, and the body velocities must follow them exactly).
+template<int Dim>
+double velocityInconsistency(const nscd::ContactProblem<Dim>& unsolved, const nscd::ContactProblem<Dim>& solved) {
+  using Vec = nscd::VecT<Dim>;
+  std::vector<Vec> v = unsolved.velocity;
+  std::vector<nscd::AngVecT<Dim>> w = unsolved.angularVelocity;
+  for (const auto& c : solved.contacts) {
+    const auto t = c.tangents();
+    Vec global = c.impulse[0] * c.normal;
+    for (int d = 1; d < Dim; ++d) global += c.impulse[d] * t[d - 1];
+    v[c.b] += unsolved.invMass[c.b] * global;
+    v[c.a] -= unsolved.invMass[c.a] * global;
+    if constexpr (Dim == 2) {
+      w[c.b] -= c.leverB * unsolved.invInertia[c.b] * c.impulse[1];
+      w[c.a] -= c.leverA * unsolved.invInertia[c.a] * c.impulse[1];
+    } else {
+      const Vec nCrossP = c.normal.cross(global);
+      w[c.b] -= c.leverB * unsolved.invInertia[c.b] * nCrossP;
+      w[c.a] -= c.leverA * unsolved.invInertia[c.a] * nCrossP;
+    }
+  }
+  // relative to the largest speed, and to the largest spin
+  auto size = [](const nscd::AngVecT<Dim>& x) {
+    if constexpr (Dim == 2) return std::abs(x);
+    else return x.norm();
+  };
+  double worstV = 0.0, scaleV = 0.0, worstW = 0.0, scaleW = 0.0;
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    if (unsolved.invMass[k] == 0.0) continue;
+    scaleV = std::max(scaleV, solved.velocity[k].norm());
+    worstV = std::max(worstV, (v[k] - solved.velocity[k]).norm());
+    scaleW = std::max(scaleW, size(solved.angularVelocity[k]));
+    worstW = std::max(worstW, size(w[k] - solved.angularVelocity[k]));
+  }
+  return std::max(worstV / scaleV, worstW / scaleW);
+}
+
+template<int Dim> void checkBlockedNesterov() {
+  const nscd::ContactProblem<Dim> problem = pileProblem<Dim>();
+  nscd::SolverSettings settings;
+  settings.tolerance = 1e-12;
+  settings.maxIterations = 200000;
+  settings.acceleration = Acceleration::nesterov;
+  settings.nesterovBlockContacts = 0;
+  nscd::ContactProblem<Dim> whole = problem;
+  const nscd::SolveReport wholeReport = nscd::solveNlgs(whole, settings);
+  ASSERT_TRUE(wholeReport.converged);
+  // blocks of 16 contacts: most bodies belong to two or more blocks
+  settings.nesterovBlockContacts = 16;
+  nscd::ContactProblem<Dim> blocked = problem;
+  const nscd::SolveReport report = nscd::solveNlgs(blocked, settings);
+  ASSERT_TRUE(report.converged);
+  checkContactLaw<Dim>(blocked, "Nesterov per block");
+  EXPECT_LT(velocityInconsistency(problem, whole), 1e-12);
+  EXPECT_LT(velocityInconsistency(problem, blocked), 1e-12);
+  // one block as large as the problem is the whole problem, bit for bit
+  settings.nesterovBlockContacts = static_cast<int>(problem.contacts.size());
+  nscd::ContactProblem<Dim> oneBlock = problem;
+  EXPECT_EQ(nscd::solveNlgs(oneBlock, settings).iterations, wholeReport.iterations);
+  for (std::size_t k = 0; k < problem.contacts.size(); ++k)
+    ASSERT_EQ(oneBlock.contacts[k].impulse, whole.contacts[k].impulse);
+  std::printf("pile %dD: sweeps to 1e-12, Nesterov %d, per block of 16 contacts %d\n", Dim, wholeReport.iterations,
+              report.iterations);
+}
+
+TEST(Acceleration, BlockedNesterovSolvesPile2D) { checkBlockedNesterov<2>(); }
+TEST(Acceleration, BlockedNesterovSolvesPile3D) { checkBlockedNesterov<3>(); }
 TEST(SweepOrder, PileSolvedInEveryOrder2D) { checkSweepOrders<2>(); }
 TEST(SweepOrder, PileSolvedInEveryOrder3D) { checkSweepOrders<3>(); }
 TEST(Acceleration, Tower2D) { checkTower<2>(); }

@@ -53,6 +53,22 @@ struct SolverSettings {
   // forward and backward sweeps, so both directions are covered every two sweeps.
   enum class SweepOrder { forward, backward, symmetric };
   SweepOrder sweepOrder = SweepOrder::forward;
+  // Nesterov per block of contacts: the contacts, in the grains' spatial order, are
+  // cut into runs of this many, and each run has its own Nesterov sequence and
+  // restart test, on its own part of the sweep's change (the stopping test stays
+  // the global one above). Why: each contact that opens or closes kicks the change
+  // up, and with one sequence for the whole problem every kick anywhere restarts
+  // the momentum everywhere; the wider the bed, the more often (2D deposit window,
+  // N = 1e4: a restart every 4.7 sweeps, against every 14 at N = 1e3). Per block,
+  // a kick restarts its own region only. The body velocities stay exactly those of
+  // the impulses: a body is extrapolated with its home block's factor, and each
+  // contact of another block on it adds its impulse step times the difference of
+  // the two factors. 0: one block (the whole problem); -1 (default): 2048 in 2D
+  // and one block in 3D. Measured (benchmarks/dryDeposit/README.md): 2D deposit
+  // windows N = 1e4 / 1e5, 183 -> 142 / 243 -> 173 sweeps per step and 15-20 % less
+  // CPU; in 3D fewer sweeps (133 -> 115 at N = 1e4) but as much more work per
+  // sweep, since a compact 3D block has far more contacts across its boundary.
+  int nesterovBlockContacts = -1;
 };
 
 struct SolveReport {
