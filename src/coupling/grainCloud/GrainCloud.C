@@ -245,6 +245,19 @@ void Foam::GrainCloud<Dim>::readSettings()
                 << acceleration << exit(FatalIOError);
         }
     }
+    // nesterovBlockContacts: absent means libnscd's default (SolverSettings)
+    if (solver.found("nesterovBlockContacts"))
+    {
+        const label blockContacts = solver.get<label>("nesterovBlockContacts");
+        if (blockContacts < 0)
+        {
+            FatalIOErrorInFunction(solver)
+                << "Entry 'nesterovBlockContacts': expected a number of contacts"
+                << " >= 0 (0: one block), found " << blockContacts
+                << exit(FatalIOError);
+        }
+        settings.solver.nesterovBlockContacts = blockContacts;
+    }
     if
     (
         !(settings.solver.tolerance > 0)
