@@ -74,8 +74,9 @@ inline void applyImpulse(SolverBody<Dim>& A, SolverBody<Dim>& B, const typename 
   }
 }
 
-// Applies the local impulse sign * dP at one body's contact point (sign +1 for b,
-// -1 for a; a's lever is leverA).
+// Applies the local impulse sign * dP at one body's contact point: sign +1 and
+// leverB for b, -1 and leverA for a. applyImpulse is the same for both bodies at
+// once, in the form the sweep needs (the global impulse computed once).
 template<int Dim>
 inline void applyImpulseToBody(SolverBody<Dim>& body, double sign, double lever,
                                const typename ContactProblem<Dim>::Contact& c,
