@@ -157,7 +157,7 @@ template<int Dim> SolveReport solve(ContactProblem<Dim>& p, const SolverSettings
   // crossContacts lists those contacts and the home blocks of their bodies.
   std::vector<int> movedBodies, movedBegin(nBlocks + 1, 0);
   struct CrossContact {
-    int contact;
+    int contact, block;
     int homeA, homeB;  // the home blocks of a and b; -1 where it is the contact's own block
   };
   std::vector<CrossContact> crossContacts;
@@ -185,7 +185,7 @@ template<int Dim> SolveReport solve(ContactProblem<Dim>& p, const SolverSettings
           return homeBlock[body] == kUntouched || homeBlock[body] == blk ? -1 : homeBlock[body];
         };
         const int homeA = other(p.contacts[k].a), homeB = other(p.contacts[k].b);
-        if (homeA >= 0 || homeB >= 0) crossContacts.push_back(CrossContact{k, homeA, homeB});
+        if (homeA >= 0 || homeB >= 0) crossContacts.push_back(CrossContact{k, blk, homeA, homeB});
       }
     previousBodies.reserve(movedBodies.size());
     for (int k : movedBodies) previousBodies.push_back(BodyVelocity{bodies[k].v, bodies[k].w});
@@ -321,17 +321,18 @@ template<int Dim> SolveReport solve(ContactProblem<Dim>& p, const SolverSettings
       }
       // a body's contacts of other blocks than its home: the difference of the factors
       for (const CrossContact& cross : crossContacts) {
+        const double beta = blocks[cross.block].beta;
+        const double differenceA = cross.homeA >= 0 ? beta - blocks[cross.homeA].beta : 0.0;
+        const double differenceB = cross.homeB >= 0 ? beta - blocks[cross.homeB].beta : 0.0;
         const auto& c = p.contacts[cross.contact];
-        const double beta = blocks[cross.contact / blockSize].beta;
         const LocalVec step = c.impulse - previousImpulse[cross.contact];
+        if ((differenceA == 0.0 && differenceB == 0.0) || (step.array() == 0.0).all()) continue;
         const std::array<VecT<Dim>, Dim - 1> tangent = c.tangents();
-        if (cross.homeA >= 0 && beta != blocks[cross.homeA].beta) {
-          const LocalVec correction = (beta - blocks[cross.homeA].beta) * step;
-          applyImpulseToBody(bodies[c.a], -1.0, c.leverA, c, tangent, correction);
+        if (differenceA != 0.0) {
+          applyImpulseToBody(bodies[c.a], -1.0, c.leverA, c, tangent, LocalVec(differenceA * step));
         }
-        if (cross.homeB >= 0 && beta != blocks[cross.homeB].beta) {
-          const LocalVec correction = (beta - blocks[cross.homeB].beta) * step;
-          applyImpulseToBody(bodies[c.b], 1.0, c.leverB, c, tangent, correction);
+        if (differenceB != 0.0) {
+          applyImpulseToBody(bodies[c.b], 1.0, c.leverB, c, tangent, LocalVec(differenceB * step));
         }
       }
     }
