@@ -93,6 +93,7 @@ template<int Dim> void checkPile() {
   nscd::SolverSettings settings;
   settings.tolerance = 1e-12;
   settings.maxIterations = 200000;
+  settings.acceleration = Acceleration::none;
   const nscd::SolveReport plainReport = nscd::solveNlgs(plain, settings);
   settings.acceleration = Acceleration::nesterov;
   const nscd::SolveReport report = nscd::solveNlgs(accelerated, settings);
