@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 #
-# Sourced by run, workPrecision and growthPairs: the set-up shared by both engines, the driver
+# Sourced by run, workPrecision, growthPairs, scaling and updateCost: the set-up shared by both engines, the driver
 # build, and one function per deposit. Expects here, libnscd, window, tmaxLarge.
 # ---- set-up shared by both engines (see README.md for the reasons)
 h=1e-3          # libnscd time step, s
