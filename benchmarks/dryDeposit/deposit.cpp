@@ -28,6 +28,8 @@
 //       SolverSettings::sweepOrder (default: the library's).
 //   deposit ... --block N
 //       SolverSettings::nesterovBlockContacts (default: the library's; 0: one block).
+//   deposit ... --skin S
+//       StepSettings::skin, the Verlet skin of the neighbour search in m (default: the library's).
 //   deposit --dim 3 --replay FILE [--tol 1e-4] [--max-iter N] [--ref-tol 1e-10] [--ref-max-iter N]
 //       solves a dumped problem with plain and Nesterov-accelerated NLGS to --tol
 //       (3 interleaved rounds, median CPU) and compares both with a reference solution.
@@ -82,6 +84,7 @@ struct Options {
   std::string accel;  // --accel none|nesterov: SolverSettings::acceleration (empty: the library's default)
   std::string sweep;  // --sweep forward|backward|symmetric: SolverSettings::sweepOrder (empty: the library's)
   int block = -1;     // --block N: SolverSettings::nesterovBlockContacts (negative: the library's)
+  double skin = 0.0;  // --skin S: StepSettings::skin (<= 0: the library's)
   double refTol = 1e-10;    // --ref-tol: tolerance of the --replay reference solution
   int refMaxIter = 200000;  // --ref-max-iter: its sweep cap
   bool initOnly = false;
@@ -277,6 +280,7 @@ nscd::StepSettings stepSettings(const Options& o) {
   if (!o.accel.empty()) settings.solver.acceleration = acceleration(o.accel);
   if (!o.sweep.empty()) settings.solver.sweepOrder = sweepOrder(o.sweep);
   if (o.block >= 0) settings.solver.nesterovBlockContacts = o.block;
+  if (o.skin > 0.0) settings.skin = o.skin;
   return settings;
 }
 
@@ -594,6 +598,7 @@ Options parse(int argc, char** argv) {
     else if (a == "--accel") o.accel = next();
     else if (a == "--sweep") o.sweep = next();
     else if (a == "--block") o.block = std::stoi(next());
+    else if (a == "--skin") o.skin = std::stod(next());
     else if (a == "--ref-tol") o.refTol = std::stod(next());
     else if (a == "--ref-max-iter") o.refMaxIter = std::stoi(next());
     else if (a == "--init-only") o.initOnly = true;
