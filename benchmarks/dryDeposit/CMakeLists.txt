@@ -32,3 +32,10 @@ target_include_directories(deposit PRIVATE "${NSCD_INCLUDE_DIR}")
 target_link_libraries(deposit PRIVATE "${NSCD_LIBRARY}" Eigen3::Eigen)
 set_target_properties(deposit PROPERTIES BUILD_RPATH "${NSCD_LIBNSCD}/lib")
 target_compile_options(deposit PRIVATE -Wall -Wextra)
+
+# updateCost: the cost of one contact update in small and large dumped problems
+add_executable(updateCost updateCost.cpp)
+target_include_directories(updateCost PRIVATE "${NSCD_INCLUDE_DIR}")
+target_link_libraries(updateCost PRIVATE "${NSCD_LIBRARY}" Eigen3::Eigen)
+set_target_properties(updateCost PROPERTIES BUILD_RPATH "${NSCD_LIBNSCD}/lib")
+target_compile_options(updateCost PRIVATE -Wall -Wextra)
