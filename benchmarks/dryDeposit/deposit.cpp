@@ -28,6 +28,8 @@
 //       SolverSettings::sweepOrder (default: the library's).
 //   deposit ... --block N
 //       SolverSettings::nesterovBlockContacts (default: the library's; 0: one block).
+//   deposit ... --quiet-revisit K
+//       SolverSettings::quietBlockRevisit (default: the library's; 0: every block every sweep).
 //   deposit ... --skin S
 //       StepSettings::skin, the Verlet skin of the neighbour search in m (default: the library's).
 //   deposit --dim 3 --replay FILE [--tol 1e-4] [--max-iter N] [--ref-tol 1e-10] [--ref-max-iter N]
@@ -85,6 +87,7 @@ struct Options {
   std::string sweep;  // --sweep forward|backward|symmetric: SolverSettings::sweepOrder (empty: the library's)
   int block = -1;     // --block N: SolverSettings::nesterovBlockContacts (negative: the library's)
   double skin = 0.0;  // --skin S: StepSettings::skin (<= 0: the library's)
+  int quietRevisit = -1;  // --quiet-revisit K: SolverSettings::quietBlockRevisit (negative: the library's)
   double refTol = 1e-10;    // --ref-tol: tolerance of the --replay reference solution
   int refMaxIter = 200000;  // --ref-max-iter: its sweep cap
   bool initOnly = false;
@@ -281,6 +284,7 @@ nscd::StepSettings stepSettings(const Options& o) {
   if (!o.sweep.empty()) settings.solver.sweepOrder = sweepOrder(o.sweep);
   if (o.block >= 0) settings.solver.nesterovBlockContacts = o.block;
   if (o.skin > 0.0) settings.skin = o.skin;
+  if (o.quietRevisit >= 0) settings.solver.quietBlockRevisit = o.quietRevisit;
   return settings;
 }
 
@@ -368,6 +372,7 @@ template<int Dim> int replay(const Options& o) {
       s.maxIterations = o.maxIter;
       s.acceleration = acceleration(names[m]);
       if (o.block >= 0) s.nesterovBlockContacts = o.block;
+      if (o.quietRevisit >= 0) s.quietBlockRevisit = o.quietRevisit;
       const double c0 = cpuSeconds();
       reports[m] = nscd::solveNlgs(p, s);
       times[m].push_back(cpuSeconds() - c0);
@@ -387,9 +392,10 @@ template<int Dim> int replay(const Options& o) {
   std::printf("contacts %zu\nbodies %zu\ntol %g\n", problem.contacts.size(), problem.velocity.size(), o.tol);
   for (int m = 0; m < 2; ++m) {
     std::sort(times[m].begin(), times[m].end());
-    std::printf("%s_sweeps %d\n%s_converged %d\n%s_residual %.3e\n%s_cpu_median_s %.4g\n%s_check_residual %.3e\n"
-                "%s_error_vs_reference %.3e\n%s_max_velocity_error_m_s %.3e\n%s_law_error_m_s %.3e\n",
-                names[m], reports[m].iterations, names[m], int(reports[m].converged), names[m], reports[m].residual,
+    std::printf("%s_sweeps %d\n%s_contact_updates %ld\n%s_converged %d\n%s_residual %.3e\n%s_cpu_median_s %.4g\n"
+                "%s_check_residual %.3e\n%s_error_vs_reference %.3e\n%s_max_velocity_error_m_s %.3e\n%s_law_error_m_s %.3e\n",
+                names[m], reports[m].iterations, names[m], reports[m].contactUpdates, names[m], int(reports[m].converged),
+                names[m], reports[m].residual,
                 names[m], times[m][rounds / 2], names[m], check[m], names[m], errors[m], names[m], vErrors[m], names[m], lawErrors[m]);
   }
   return 0;
@@ -459,7 +465,7 @@ template<int Dim> int run(const Options& o, const Geometry& g, const std::vector
   const double tMinRest = o.start.empty() ? std::sqrt(2.0 * top / kGravity) : 1e30;
 
   long steps = 0, iterations = 0, notConverged = 0, projected = 0, rebuilds = 0, contactSum = 0;
-  double contactUpdates = 0;  // sum over steps of sweeps x contacts
+  double contactUpdates = 0;  // sum over steps of the NLGS local solves
   int maxIterations = 0, maxContacts = 0;
   double tDet = 0, tAsm = 0, tSol = 0, tUpd = 0, maxPen = 0, maxPenTime = 0, maxSpeed = 0, maxSpeedSeen = 0;
   bool atRest = false;
@@ -467,6 +473,7 @@ template<int Dim> int run(const Options& o, const Geometry& g, const std::vector
   const auto loop0 = std::chrono::steady_clock::now();
   const double cpu0 = cpuSeconds();
   long windowSteps = 0, windowIterations = 0;
+  double windowContactUpdates = 0;
   double windowCpu = 0, windowWall = 0, windowDet = 0, windowTotal = 0;
   while (sys.time() < o.tmax - 0.5 * o.h) {
     const bool dumpThis = std::find(o.dumpSteps.begin(), o.dumpSteps.end(), steps + 1) != o.dumpSteps.end();
@@ -481,7 +488,7 @@ template<int Dim> int run(const Options& o, const Geometry& g, const std::vector
     projected += r.projectionIterations > 0;
     rebuilds += r.neighbourListRebuilt;
     contactSum += r.contacts;
-    contactUpdates += double(r.iterations) * r.contacts;
+    contactUpdates += double(r.contactUpdates);
     maxContacts = std::max(maxContacts, r.contacts);
     tDet += r.timeDetection;
     tAsm += r.timeAssembly;
@@ -497,6 +504,7 @@ template<int Dim> int run(const Options& o, const Geometry& g, const std::vector
     if (o.window > 0.0 && windowSteps == 0 && sys.time() >= o.window - 0.5 * o.h) {
       windowSteps = steps;
       windowIterations = iterations;
+      windowContactUpdates = contactUpdates;
       windowCpu = cpuSeconds() - cpu0;
       windowWall = std::chrono::duration<double>(std::chrono::steady_clock::now() - loop0).count();
       windowDet = tDet;
@@ -561,10 +569,10 @@ template<int Dim> int run(const Options& o, const Geometry& g, const std::vector
   if (windowSteps > 0)
     std::printf("window_time %.6g\nwindow_steps %ld\nwindow_wall_seconds %.6g\nwindow_cpu_seconds %.6g\n"
                 "window_us_per_grain_step %.6g\nwindow_cpu_us_per_grain_step %.6g\nwindow_nlgs_mean %.4g\n"
-                "window_share_detection %.4f\n",
+                "window_share_detection %.4f\nwindow_contact_updates_mean %.6g\n",
                 o.window, windowSteps, windowWall, windowCpu, 1e6 * windowWall / (double(windowSteps) * g.n),
                 1e6 * windowCpu / (double(windowSteps) * g.n), double(windowIterations) / windowSteps,
-                windowDet / windowTotal);
+                windowDet / windowTotal, windowContactUpdates / windowSteps);
   std::printf("phi %.4f\nphi_surface_m %.5g\nphi_region_height_m %.5g\n", p.fraction, p.surface, p.regionHeight);
   std::printf("final_wall_support_over_weight %.4f\n", support / weightImpulse);
   return 0;
@@ -599,6 +607,7 @@ Options parse(int argc, char** argv) {
     else if (a == "--sweep") o.sweep = next();
     else if (a == "--block") o.block = std::stoi(next());
     else if (a == "--skin") o.skin = std::stod(next());
+    else if (a == "--quiet-revisit") o.quietRevisit = std::stoi(next());
     else if (a == "--ref-tol") o.refTol = std::stod(next());
     else if (a == "--ref-max-iter") o.refMaxIter = std::stoi(next());
     else if (a == "--init-only") o.initOnly = true;

@@ -258,6 +258,19 @@ void Foam::GrainCloud<Dim>::readSettings()
         }
         settings.solver.nesterovBlockContacts = blockContacts;
     }
+    // quietBlockRevisit: absent means libnscd's default (SolverSettings)
+    if (solver.found("quietBlockRevisit"))
+    {
+        const label revisit = solver.get<label>("quietBlockRevisit");
+        if (revisit < 0)
+        {
+            FatalIOErrorInFunction(solver)
+                << "Entry 'quietBlockRevisit': expected a number of sweeps"
+                << " >= 0 (0: every block every sweep), found " << revisit
+                << exit(FatalIOError);
+        }
+        settings.solver.quietBlockRevisit = revisit;
+    }
     if
     (
         !(settings.solver.tolerance > 0)

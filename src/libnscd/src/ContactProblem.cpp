@@ -197,17 +197,27 @@ template<int Dim> SolveReport solve(ContactProblem<Dim>& p, const SolverSettings
   };
   std::vector<NesterovBlock> blocks(nesterov ? nBlocks : 0);
   bool extrapolateImpulses = false;  // the impulses' step is pending (see the sweep)
+  // SolverSettings::quietBlockRevisit: quiet[blk] after a sweep in which the block
+  // converged on its own; swept[blk] whether the current sweep visits it.
+  const int revisit = nBlocks > 1 ? std::max(0, settings.quietBlockRevisit) : 0;
+  auto fullSweep = [&](int iter) { return revisit == 0 || iter % revisit == 0 || iter == settings.maxIterations; };
+  std::vector<unsigned char> quiet(nBlocks, 0), swept(nBlocks, 1);
   for (int iter = 1; iter <= settings.maxIterations; ++iter) {
     double changeNorm = 0.0, impulseNorm = 0.0;
     double largestStatusChange = 0.0;  // weighted change of a contact that opened or closed
     int closed = 0;
+    const bool full = fullSweep(iter);
     const bool backward = settings.sweepOrder == SolverSettings::SweepOrder::backward ||
                           (settings.sweepOrder == SolverSettings::SweepOrder::symmetric && iter % 2 == 0);
     for (int blockVisit = 0; blockVisit < nBlocks; ++blockVisit) {
       const int blk = backward ? nBlocks - 1 - blockVisit : blockVisit;
+      swept[blk] = full || !quiet[blk];
+      if (!swept[blk]) continue;
       const int first = blk * blockSize, count = blockEnd(blk) - first;
+      report.contactUpdates += count;
       const double beta = nesterov ? blocks[blk].beta : 0.0;
-      double blockChange = 0.0;
+      double blockChange = 0.0, blockImpulseNorm = 0.0;
+      bool blockStatusChanged = false;
       for (int visit = 0; visit < count; ++visit) {
         const int k = first + (backward ? count - 1 - visit : visit);
         auto& c = p.contacts[k];
@@ -280,9 +290,13 @@ template<int Dim> SolveReport solve(ContactProblem<Dim>& p, const SolverSettings
         changeNorm += change;
         blockChange += change;
         impulseNorm += size;
+        blockImpulseNorm += size;
+        blockStatusChanged = blockStatusChanged || statusChanges;
         if (statusChanges) largestStatusChange = std::max(largestStatusChange, change);
       }
       if (nesterov) blocks[blk].changeNorm = blockChange;
+      quiet[blk] = revisit > 0 && !blockStatusChanged &&
+                   blockChange <= settings.tolerance * settings.tolerance * blockImpulseNorm;
     }
     report.iterations = iter;
     report.residual = impulseNorm > 0.0 ? std::sqrt(changeNorm / impulseNorm) : (changeNorm > 0.0 ? 1.0 : 0.0);
@@ -290,13 +304,23 @@ template<int Dim> SolveReport solve(ContactProblem<Dim>& p, const SolverSettings
     // tolerance of a typical closed contact's impulse
     const double typicalSize = impulseNorm / std::max(1, closed);
     const bool statusChanged = largestStatusChange > settings.tolerance * settings.tolerance * typicalSize;
-    if (report.residual <= settings.tolerance && !statusChanged) {
+    if (full && report.residual <= settings.tolerance && !statusChanged) {
       report.converged = true;
       break;
     }
     if (nesterov) {
-      for (NesterovBlock& block : blocks) {
+      const bool nextFull = fullSweep(iter + 1);
+      for (int blk = 0; blk < nBlocks; ++blk) {
+        NesterovBlock& block = blocks[blk];
         block.beta = 0.0;
+        if (!swept[blk] || !(nextFull || !quiet[blk])) {
+          // No step this sweep, or none in the next: no extrapolation (its impulses
+          // are extrapolated only when it is swept, its bodies after every sweep),
+          // and a fresh sequence when it is swept again.
+          block.t = 1.0;
+          block.previousChange = std::numeric_limits<double>::infinity();
+          continue;
+        }
         if (block.changeNorm > block.previousChange) {
           block.t = 1.0;  // restart
         } else {
@@ -321,6 +345,7 @@ template<int Dim> SolveReport solve(ContactProblem<Dim>& p, const SolverSettings
       }
       // a body's contacts of other blocks than its home: the difference of the factors
       for (const CrossContact& cross : crossContacts) {
+        if (!swept[cross.block]) continue;  // its impulse did not move in this sweep
         const double beta = blocks[cross.block].beta;
         const double differenceA = cross.homeA >= 0 ? beta - blocks[cross.homeA].beta : 0.0;
         const double differenceB = cross.homeB >= 0 ? beta - blocks[cross.homeB].beta : 0.0;

@@ -511,6 +511,7 @@ template<int Dim> StepReport System<Dim>::step(double h) {
   t0 = Clock::now();
   const SolveReport solve = detail::solveNlgsReleasingInputs(problem_, settings_.solver);
   report.iterations = solve.iterations;
+  report.contactUpdates = solve.contactUpdates;
   report.residual = solve.residual;
   report.converged = solve.converged;
   report.activeContacts = solve.activeContacts;

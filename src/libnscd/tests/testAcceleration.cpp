@@ -6,7 +6,8 @@
 // the static impulses k m g h. Every sweep order (SolverSettings::sweepOrder)
 // converges to a solution of the contact law. With Nesterov per block of contacts
 // (SolverSettings::nesterovBlockContacts) the end-of-step velocities stay those of
-// the impulses (free velocity + W P, to round-off) and solve the contact law.
+// the impulses (free velocity + W P, to round-off) and solve the contact law, also
+// when converged blocks sit out sweeps (SolverSettings::quietBlockRevisit).
 #include "nscdTestUtil.hpp"
 
 #include <gtest/gtest.h>
@@ -256,6 +257,36 @@ template<int Dim> void checkBlockedNesterov() {
               report.iterations);
 }
 
+// SolverSettings::quietBlockRevisit: blocks (of 16 contacts here) that converged
+// on their own sit out all but every 4th sweep. The pile is still solved to 1e-12,
+// with the velocities of the impulses, in fewer local solves than sweeps x contacts,
+// and the solve stops on a full sweep; plain and Nesterov NLGS.
+template<int Dim> void checkQuietBlocks() {
+  const nscd::ContactProblem<Dim> problem = pileProblem<Dim>();
+  const long nContacts = static_cast<long>(problem.contacts.size());
+  for (const Acceleration acceleration : {Acceleration::none, Acceleration::nesterov}) {
+    const char* name = acceleration == Acceleration::none ? "plain, quiet blocks" : "Nesterov, quiet blocks";
+    nscd::SolverSettings settings;
+    settings.tolerance = 1e-12;
+    settings.maxIterations = 200000;
+    settings.acceleration = acceleration;
+    settings.nesterovBlockContacts = 16;
+    settings.quietBlockRevisit = 4;
+    nscd::ContactProblem<Dim> p = problem;
+    const nscd::SolveReport report = nscd::solveNlgs(p, settings);
+    ASSERT_TRUE(report.converged) << name;
+    checkContactLaw<Dim>(p, name);
+    EXPECT_LT(velocityInconsistency(problem, p), 1e-12) << name;
+    EXPECT_EQ(report.iterations % 4, 0) << name << ": the stopping test is taken on full sweeps only";
+    EXPECT_LT(report.contactUpdates, report.iterations * nContacts) << name << ": no block sat out a sweep";
+    std::printf("pile %dD, %s: %d sweeps, %.2f of the local solves of full sweeps, velocity inconsistency %.1e\n",
+                Dim, name, report.iterations, double(report.contactUpdates) / (double(report.iterations) * nContacts),
+                velocityInconsistency(problem, p));
+  }
+}
+
+TEST(Acceleration, QuietBlocksSolvePile2D) { checkQuietBlocks<2>(); }
+TEST(Acceleration, QuietBlocksSolvePile3D) { checkQuietBlocks<3>(); }
 TEST(Acceleration, BlockedNesterovSolvesPile2D) { checkBlockedNesterov<2>(); }
 TEST(Acceleration, BlockedNesterovSolvesPile3D) { checkBlockedNesterov<3>(); }
 TEST(SweepOrder, PileSolvedInEveryOrder2D) { checkSweepOrders<2>(); }

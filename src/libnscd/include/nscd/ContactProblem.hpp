@@ -69,6 +69,19 @@ struct SolverSettings {
   // CPU; in 3D fewer sweeps (133 -> 115 at N = 1e4) but as much more work per
   // sweep, since a compact 3D block has far more contacts across its boundary.
   int nesterovBlockContacts = -1;
+  // Quiet blocks (with more than one block): a block whose own relative change
+  // over a sweep was within the tolerance, with no contact of it opening or
+  // closing, is swept again only every quietBlockRevisit-th sweep, when all
+  // blocks are; the stopping test is taken on those full sweeps only (and the
+  // sweep at maxIterations is a full one). Why: the stopping test is global, and
+  // in a wide bed the step waits for the slowest of ~100 blocks while the typical
+  // one converged long before (2D deposit window, N = 1e5: the blocks' last sweep
+  // above the tolerance has a median of 490 against 589 for the slowest;
+  // benchmarks/dryDeposit/README.md). With Nesterov a block is not extrapolated
+  // around a sweep it sits out. 0: every block every sweep. Default 4: 2D deposit
+  // windows N = 1e5, 20 % fewer local solves per step (4 % at N = 1e3, where there
+  // are one or two blocks), with the contact-law error at the stop no larger.
+  int quietBlockRevisit = 4;
 };
 
 struct SolveReport {
@@ -76,6 +89,7 @@ struct SolveReport {
   double residual = 0.0;
   bool converged = true;
   int activeContacts = 0;  // contacts with a non-zero normal impulse
+  long contactUpdates = 0;  // local solves done: iterations x contacts less the quiet blocks' skipped ones
 };
 
 // Orthonormal tangent basis of a unit normal (Duff et al. 2017, "Building an
