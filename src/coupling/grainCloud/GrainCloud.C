@@ -245,32 +245,34 @@ void Foam::GrainCloud<Dim>::readSettings()
                 << acceleration << exit(FatalIOError);
         }
     }
-    // nesterovBlockContacts: absent means libnscd's default (SolverSettings)
-    if (solver.found("nesterovBlockContacts"))
+    // Optional counts: absent means libnscd's default (SolverSettings)
+    auto readCount = [&solver](const word& entry, const char* meaning, int& count)
     {
-        const label blockContacts = solver.get<label>("nesterovBlockContacts");
-        if (blockContacts < 0)
+        if (!solver.found(entry))
+        {
+            return;
+        }
+        const label value = solver.get<label>(entry);
+        if (value < 0)
         {
             FatalIOErrorInFunction(solver)
-                << "Entry 'nesterovBlockContacts': expected a number of contacts"
-                << " >= 0 (0: one block), found " << blockContacts
-                << exit(FatalIOError);
+                << "Entry '" << entry << "': expected " << meaning
+                << ", found " << value << exit(FatalIOError);
         }
-        settings.solver.nesterovBlockContacts = blockContacts;
-    }
-    // quietBlockRevisit: absent means libnscd's default (SolverSettings)
-    if (solver.found("quietBlockRevisit"))
-    {
-        const label revisit = solver.get<label>("quietBlockRevisit");
-        if (revisit < 0)
-        {
-            FatalIOErrorInFunction(solver)
-                << "Entry 'quietBlockRevisit': expected a number of sweeps"
-                << " >= 0 (0: every block every sweep), found " << revisit
-                << exit(FatalIOError);
-        }
-        settings.solver.quietBlockRevisit = revisit;
-    }
+        count = value;
+    };
+    readCount
+    (
+        "nesterovBlockContacts",
+        "a number of contacts >= 0 (0: one block)",
+        settings.solver.nesterovBlockContacts
+    );
+    readCount
+    (
+        "quietBlockRevisit",
+        "a number of sweeps >= 0 (0: every block every sweep)",
+        settings.solver.quietBlockRevisit
+    );
     if
     (
         !(settings.solver.tolerance > 0)
