@@ -200,6 +200,7 @@ template<int Dim> SolveReport solve(ContactProblem<Dim>& p, const SolverSettings
   // SolverSettings::quietBlockRevisit: quiet[blk] after a sweep in which the block
   // converged on its own; swept[blk] whether the current sweep visits it.
   const int revisit = nBlocks > 1 ? std::max(0, settings.quietBlockRevisit) : 0;
+  // every block is swept on these; the others skip the quiet blocks
   auto fullSweep = [&](int iter) { return revisit == 0 || iter % revisit == 0 || iter == settings.maxIterations; };
   std::vector<unsigned char> quiet(nBlocks, 0), swept(nBlocks, 1);
   for (int iter = 1; iter <= settings.maxIterations; ++iter) {
@@ -207,11 +208,13 @@ template<int Dim> SolveReport solve(ContactProblem<Dim>& p, const SolverSettings
     double largestStatusChange = 0.0;  // weighted change of a contact that opened or closed
     int closed = 0;
     const bool full = fullSweep(iter);
+    bool everyBlockSwept = true;  // also on other sweeps while no block is quiet (a problem solved in a few sweeps)
     const bool backward = settings.sweepOrder == SolverSettings::SweepOrder::backward ||
                           (settings.sweepOrder == SolverSettings::SweepOrder::symmetric && iter % 2 == 0);
     for (int blockVisit = 0; blockVisit < nBlocks; ++blockVisit) {
       const int blk = backward ? nBlocks - 1 - blockVisit : blockVisit;
       swept[blk] = full || !quiet[blk];
+      everyBlockSwept = everyBlockSwept && swept[blk];
       if (!swept[blk]) continue;
       const int first = blk * blockSize, count = blockEnd(blk) - first;
       report.contactUpdates += count;
@@ -304,7 +307,7 @@ template<int Dim> SolveReport solve(ContactProblem<Dim>& p, const SolverSettings
     // tolerance of a typical closed contact's impulse
     const double typicalSize = impulseNorm / std::max(1, closed);
     const bool statusChanged = largestStatusChange > settings.tolerance * settings.tolerance * typicalSize;
-    if (full && report.residual <= settings.tolerance && !statusChanged) {
+    if (everyBlockSwept && report.residual <= settings.tolerance && !statusChanged) {
       report.converged = true;
       break;
     }
@@ -313,7 +316,8 @@ template<int Dim> SolveReport solve(ContactProblem<Dim>& p, const SolverSettings
       for (int blk = 0; blk < nBlocks; ++blk) {
         NesterovBlock& block = blocks[blk];
         block.beta = 0.0;
-        if (!swept[blk] || !(nextFull || !quiet[blk])) {
+        const bool sweptNext = nextFull || !quiet[blk];
+        if (!swept[blk] || !sweptNext) {
           // No step this sweep, or none in the next: no extrapolation (its impulses
           // are extrapolated only when it is swept, its bodies after every sweep),
           // and a fresh sequence when it is swept again.

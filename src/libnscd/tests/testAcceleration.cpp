@@ -259,8 +259,8 @@ template<int Dim> void checkBlockedNesterov() {
 
 // SolverSettings::quietBlockRevisit: blocks (of 16 contacts here) that converged
 // on their own sit out all but every 4th sweep. The pile is still solved to 1e-12,
-// with the velocities of the impulses, in fewer local solves than sweeps x contacts,
-// and the solve stops on a full sweep; plain and Nesterov NLGS.
+// with the velocities of the impulses, in fewer local solves than sweeps x contacts;
+// a solved pile stops in as few sweeps as without quiet blocks; plain and Nesterov.
 template<int Dim> void checkQuietBlocks() {
   const nscd::ContactProblem<Dim> problem = pileProblem<Dim>();
   const long nContacts = static_cast<long>(problem.contacts.size());
@@ -277,8 +277,17 @@ template<int Dim> void checkQuietBlocks() {
     ASSERT_TRUE(report.converged) << name;
     checkContactLaw<Dim>(p, name);
     EXPECT_LT(velocityInconsistency(problem, p), 1e-12) << name;
-    EXPECT_EQ(report.iterations % 4, 0) << name << ": the stopping test is taken on full sweeps only";
     EXPECT_LT(report.contactUpdates, report.iterations * nContacts) << name << ": no block sat out a sweep";
+    // warm-started from its own solution the pile is solved in the first sweep or
+    // two, as without quiet blocks: the stopping test does not wait for a full sweep
+    nscd::SolverSettings everyBlock = settings;
+    everyBlock.quietBlockRevisit = 0;
+    nscd::ContactProblem<Dim> again = problem, againEveryBlock = problem;
+    for (std::size_t k = 0; k < problem.contacts.size(); ++k)
+      again.contacts[k].impulse = againEveryBlock.contacts[k].impulse = p.contacts[k].impulse;
+    const int sweepsAgain = nscd::solveNlgs(again, settings).iterations;
+    EXPECT_EQ(sweepsAgain, nscd::solveNlgs(againEveryBlock, everyBlock).iterations) << name;
+    EXPECT_LT(sweepsAgain, 4) << name;
     std::printf("pile %dD, %s: %d sweeps, %.2f of the local solves of full sweeps, velocity inconsistency %.1e\n",
                 Dim, name, report.iterations, double(report.contactUpdates) / (double(report.iterations) * nContacts),
                 velocityInconsistency(problem, p));

@@ -72,14 +72,15 @@ struct SolverSettings {
   // Quiet blocks (with more than one block): a block whose own relative change
   // over a sweep was within the tolerance, with no contact of it opening or
   // closing, is swept again only every quietBlockRevisit-th sweep, when all
-  // blocks are; the stopping test is taken on those full sweeps only (and the
-  // sweep at maxIterations is a full one). Why: the stopping test is global, and
+  // blocks are; the stopping test is taken only on sweeps that swept every block
+  // (those, the sweep at maxIterations, and any sweep while no block is quiet, so
+  // a problem solved in one or two sweeps still stops there). Why: the stopping test is global, and
   // in a wide bed the step waits for the slowest of ~100 blocks while the typical
   // one converged long before (2D deposit window, N = 1e5: the blocks' last sweep
   // above the tolerance has a median of 490 against 589 for the slowest;
   // benchmarks/dryDeposit/README.md). With Nesterov a block is not extrapolated
   // around a sweep it sits out. 0: every block every sweep. Default 4: 2D deposit
-  // windows N = 1e5, 20 % fewer local solves per step (4 % at N = 1e3, where there
+  // windows N = 1e5, 15-20 % fewer local solves per step (4 % at N = 1e3, where there
   // are one or two blocks), with the contact-law error at the stop no larger.
   int quietBlockRevisit = 4;
 };
