@@ -30,6 +30,8 @@
 //       SolverSettings::nesterovBlockContacts (default: the library's; 0: one block).
 //   deposit ... --quiet-revisit K
 //       SolverSettings::quietBlockRevisit (default: the library's; 0: every block every sweep).
+//   deposit ... --dormant 0|1
+//       SolverSettings::dormantContacts off|on (default: the library's automatic; 0: every contact in every sweep).
 //   deposit ... --skin S
 //       StepSettings::skin, the Verlet skin of the neighbour search in m (default: the library's).
 //   deposit --dim 3 --replay FILE [--tol 1e-4] [--max-iter N] [--ref-tol 1e-10] [--ref-max-iter N]
@@ -88,6 +90,7 @@ struct Options {
   int block = -1;     // --block N: SolverSettings::nesterovBlockContacts (negative: the library's)
   double skin = 0.0;  // --skin S: StepSettings::skin (<= 0: the library's)
   int quietRevisit = -1;  // --quiet-revisit K: SolverSettings::quietBlockRevisit (negative: the library's)
+  int dormant = -1;       // --dormant 0|1: SolverSettings::dormantContacts (negative: the library's)
   double refTol = 1e-10;    // --ref-tol: tolerance of the --replay reference solution
   int refMaxIter = 200000;  // --ref-max-iter: its sweep cap
   bool initOnly = false;
@@ -267,6 +270,10 @@ nscd::SolverSettings::Acceleration acceleration(const std::string& name) {
   throw std::runtime_error("unknown --accel '" + name + "' (none, nesterov)");
 }
 
+nscd::SolverSettings::DormantContacts dormancy(int flag) {
+  return flag != 0 ? nscd::SolverSettings::DormantContacts::on : nscd::SolverSettings::DormantContacts::off;
+}
+
 nscd::SolverSettings::SweepOrder sweepOrder(const std::string& name) {
   if (name == "forward") return nscd::SolverSettings::SweepOrder::forward;
   if (name == "backward") return nscd::SolverSettings::SweepOrder::backward;
@@ -285,6 +292,7 @@ nscd::StepSettings stepSettings(const Options& o) {
   if (o.block >= 0) settings.solver.nesterovBlockContacts = o.block;
   if (o.skin > 0.0) settings.skin = o.skin;
   if (o.quietRevisit >= 0) settings.solver.quietBlockRevisit = o.quietRevisit;
+  if (o.dormant >= 0) settings.solver.dormantContacts = dormancy(o.dormant);
   return settings;
 }
 
@@ -373,6 +381,7 @@ template<int Dim> int replay(const Options& o) {
       s.acceleration = acceleration(names[m]);
       if (o.block >= 0) s.nesterovBlockContacts = o.block;
       if (o.quietRevisit >= 0) s.quietBlockRevisit = o.quietRevisit;
+      if (o.dormant >= 0) s.dormantContacts = dormancy(o.dormant);
       const double c0 = cpuSeconds();
       reports[m] = nscd::solveNlgs(p, s);
       times[m].push_back(cpuSeconds() - c0);
@@ -392,9 +401,9 @@ template<int Dim> int replay(const Options& o) {
   std::printf("contacts %zu\nbodies %zu\ntol %g\n", problem.contacts.size(), problem.velocity.size(), o.tol);
   for (int m = 0; m < 2; ++m) {
     std::sort(times[m].begin(), times[m].end());
-    std::printf("%s_sweeps %d\n%s_contact_updates %ld\n%s_converged %d\n%s_residual %.3e\n%s_cpu_median_s %.4g\n"
+    std::printf("%s_sweeps %d\n%s_dormant_joined %d\n%s_contact_updates %ld\n%s_converged %d\n%s_residual %.3e\n%s_cpu_median_s %.4g\n"
                 "%s_check_residual %.3e\n%s_error_vs_reference %.3e\n%s_max_velocity_error_m_s %.3e\n%s_law_error_m_s %.3e\n",
-                names[m], reports[m].iterations, names[m], reports[m].contactUpdates, names[m], int(reports[m].converged),
+                names[m], reports[m].iterations, names[m], reports[m].dormantJoined, names[m], reports[m].contactUpdates, names[m], int(reports[m].converged),
                 names[m], reports[m].residual,
                 names[m], times[m][rounds / 2], names[m], check[m], names[m], errors[m], names[m], vErrors[m], names[m], lawErrors[m]);
   }
@@ -512,9 +521,10 @@ template<int Dim> int run(const Options& o, const Geometry& g, const std::vector
     }
     if (o.trace)
       std::fprintf(stderr, "step %ld t %.4f contacts %d active %d iter %d residual %.3e conv %d pen %.3e proj %d vmax %.4g"
-                   " rebuilt %d maxrss_kib %ld\n",
+                   " rebuilt %d maxrss_kib %ld updates %ld dormant_joined %d\n",
                    steps, sys.time(), r.contacts, r.activeContacts, r.iterations, r.residual, int(r.converged),
-                   r.maxInterpenetration, r.projectionIterations, maxSpeed, int(r.neighbourListRebuilt), maxRssKiB());
+                   r.maxInterpenetration, r.projectionIterations, maxSpeed, int(r.neighbourListRebuilt), maxRssKiB(),
+                   r.contactUpdates, r.dormantJoined);
     if (sys.time() >= tMinRest && maxSpeed < o.vrest) {
       atRest = true;
       break;
@@ -608,6 +618,7 @@ Options parse(int argc, char** argv) {
     else if (a == "--block") o.block = std::stoi(next());
     else if (a == "--skin") o.skin = std::stod(next());
     else if (a == "--quiet-revisit") o.quietRevisit = std::stoi(next());
+    else if (a == "--dormant") o.dormant = std::stoi(next());
     else if (a == "--ref-tol") o.refTol = std::stod(next());
     else if (a == "--ref-max-iter") o.refMaxIter = std::stoi(next());
     else if (a == "--init-only") o.initOnly = true;

@@ -18,6 +18,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
+#include <string>
+#include <utility>
 
 // * * * * * * * * * * * * * * * * Engine  * * * * * * * * * * * * * * * * * //
 
@@ -224,27 +227,50 @@ void Foam::GrainCloud<Dim>::readSettings()
     settings.theta = solver.getOrDefault<scalar>("theta", 0.5);
     settings.solver.relaxation = solver.getOrDefault<scalar>("relaxation", 1);
     settings.alertDistance = solver.getOrDefault<scalar>("alertDistance", 0);
-    // acceleration: absent means libnscd's default (SolverSettings)
-    if (solver.found("acceleration"))
+    // Optional choices: absent means libnscd's default (SolverSettings)
+    auto readChoice =
+        [&solver](const word& entry, const auto& choices, auto& setting)
     {
-        const word acceleration(solver.get<word>("acceleration"));
-        if (acceleration == "nesterov")
+        if (!solver.found(entry))
         {
-            settings.solver.acceleration =
-                nscd::SolverSettings::Acceleration::nesterov;
+            return;
         }
-        else if (acceleration == "none")
+        const word value(solver.get<word>(entry));
+        std::string valid;
+        for (const auto& choice : choices)
         {
-            settings.solver.acceleration =
-                nscd::SolverSettings::Acceleration::none;
+            if (value == choice.first)
+            {
+                setting = choice.second;
+                return;
+            }
+            valid += (valid.empty() ? "" : ", ") + std::string(choice.first);
         }
-        else
+        FatalIOErrorInFunction(solver)
+            << "Entry '" << entry << "': expected one of " << valid.c_str()
+            << ", found " << value << exit(FatalIOError);
+    };
+    using SolverSettings = nscd::SolverSettings;
+    using Acceleration = SolverSettings::Acceleration;
+    using Dormancy = SolverSettings::DormantContacts;
+    readChoice
+    (
+        "acceleration",
+        std::initializer_list<std::pair<const char*, Acceleration>>
+        {{"nesterov", Acceleration::nesterov}, {"none", Acceleration::none}},
+        settings.solver.acceleration
+    );
+    readChoice
+    (
+        "dormantContacts",
+        std::initializer_list<std::pair<const char*, Dormancy>>
         {
-            FatalIOErrorInFunction(solver)
-                << "Entry 'acceleration': expected none or nesterov, found "
-                << acceleration << exit(FatalIOError);
-        }
-    }
+            {"automatic", Dormancy::automatic},
+            {"on", Dormancy::on},
+            {"off", Dormancy::off}
+        },
+        settings.solver.dormantContacts
+    );
     // Optional counts: absent means libnscd's default (SolverSettings)
     auto readCount = [&solver](const word& entry, const char* meaning, int& count)
     {

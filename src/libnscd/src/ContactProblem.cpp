@@ -97,42 +97,77 @@ inline void applyImpulseToBody(SolverBody<Dim>& body, double sign, double lever,
 
 namespace {
 
-// releaseInputs: see detail::solveNlgsReleasingInputs
-template<int Dim> SolveReport solve(ContactProblem<Dim>& p, const SolverSettings& settings, bool releaseInputs) {
+// items[i] <- items[source[i]] for every i, source a permutation, in place by its
+// cycles (no second copy of the contacts at the solve's peak memory).
+template<class T> void gatherInPlace(std::vector<T>& items, const std::vector<int>& source) {
+  std::vector<bool> done(items.size(), false);
+  for (std::size_t start = 0; start < items.size(); ++start) {
+    if (done[start]) continue;
+    T first = items[start];
+    std::size_t j = start;
+    while (true) {
+      done[j] = true;
+      const std::size_t from = static_cast<std::size_t>(source[j]);
+      if (from == start) {
+        items[j] = first;
+        break;
+      }
+      items[j] = items[from];
+      j = from;
+    }
+  }
+}
+
+// The inverse of gatherInPlace: items[source[i]] <- items[i].
+template<class T> void scatterInPlace(std::vector<T>& items, const std::vector<int>& source) {
+  std::vector<bool> done(items.size(), false);
+  for (std::size_t start = 0; start < items.size(); ++start) {
+    if (done[start]) continue;
+    T carried = items[start];
+    std::size_t j = start;
+    while (true) {
+      done[j] = true;
+      const std::size_t to = static_cast<std::size_t>(source[j]);
+      if (to == start) {
+        items[start] = carried;
+        break;
+      }
+      std::swap(carried, items[to]);
+      j = to;
+    }
+  }
+}
+
+constexpr unsigned char kCyclesBeforeLock = 3;  // see the local solve
+// SolverSettings::dormantContacts: a contact is dormant only if its predicted gap
+// exceeds this times h theta (|v_a| + |v_b|), the distance its bodies' own speeds
+// would close in the step. Why a margin: a contact that joins costs sweeps (3D,
+// N = 1e5 deposit problem replayed: with 0.5, 304 joined and the solve took 134
+// sweeps against 77 with every contact swept; with 2, 5 joined, 82 sweeps); too
+// large a one leaves little dormant (2D window N = 1e3, margin 2: as many local
+// solves as with every contact swept). Numbers in benchmarks/dryDeposit/README.md.
+constexpr double kDormantMargin = 0.5;
+
+// The NLGS proper: sweeps the contacts of p against the bodies until the stopping
+// test (SolverSettings) or the sweep cap. Contacts [0, nSwept) take part from the
+// start and [nSwept, size) are dormant (SolverSettings::dormantContacts): after
+// sweeps 1, 2, 4, 8, ... and when the stopping test is met, every dormant contact
+// that the current velocities close joins the sweeps (then the solve goes on). It
+// is moved to the end of the swept range, into the tail, a block of its own (with
+// its own Nesterov sequence, never quiet), and order (the contacts' original positions, if
+// not empty) and openedWithImpulse (the local solve's cycle-lock counters) move
+// alike. Sets the report's sweeps, local solves, residual and converged.
+template<int Dim>
+void sweepContacts(ContactProblem<Dim>& p, const int nSwept, std::vector<SolverBody<Dim>>& bodies,
+                   std::vector<unsigned char>& openedWithImpulse, std::vector<int>& order,
+                   const SolverSettings& settings, SolveReport& report) {
   using LocalVec = typename ContactProblem<Dim>::LocalVec;
-  SolveReport report;
   const double omega = settings.relaxation;
-
-  const int nBodies = static_cast<int>(p.velocity.size());
-  std::vector<SolverBody<Dim>> bodies(nBodies);
-  for (int k = 0; k < nBodies; ++k)
-    bodies[k] = SolverBody<Dim>{p.velocity[k], p.angularVelocity[k], p.invMass[k], p.invInertia[k]};
-  if (releaseInputs) {
-    std::vector<VecT<Dim>>().swap(p.velocity);
-    std::vector<AngVecT<Dim>>().swap(p.angularVelocity);
-    std::vector<double>().swap(p.invMass);
-    std::vector<double>().swap(p.invInertia);
-  }
-  auto copyBack = [&] {
-    if (releaseInputs) {
-      p.velocity.resize(nBodies);
-      p.angularVelocity.resize(nBodies);
-    }
-    for (int k = 0; k < nBodies; ++k) {
-      p.velocity[k] = bodies[k].v;
-      p.angularVelocity[k] = bodies[k].w;
-    }
-  };
-  for (const auto& c : p.contacts) applyImpulse(bodies[c.a], bodies[c.b], c, c.tangents(), c.impulse, c.friction > 0.0);
-
   const int nContacts = static_cast<int>(p.contacts.size());
-  if (nContacts == 0) {
-    copyBack();
-    return report;
-  }
-  constexpr unsigned char kCyclesBeforeLock = 3;  // see the local solve
-  std::vector<unsigned char> openedWithImpulse(nContacts, 0);
-  report.converged = false;
+  const int nBodies = static_cast<int>(bodies.size());
+  report.converged = nContacts == 0;
+  if (report.converged) return;
+  const int maxSweeps = settings.maxIterations;
   const bool nesterov = settings.acceleration == SolverSettings::Acceleration::nesterov;
   std::vector<LocalVec> previousImpulse;
   struct BodyVelocity {  // what Nesterov extrapolates: 48 instead of 64 B per body (3D)
@@ -144,9 +179,11 @@ template<int Dim> SolveReport solve(ContactProblem<Dim>& p, const SolverSettings
   constexpr int kAutomaticBlockContacts = Dim == 2 ? 2048 : 0;  // see SolverSettings
   const int requestedBlock =
       settings.nesterovBlockContacts < 0 ? kAutomaticBlockContacts : settings.nesterovBlockContacts;
-  const int blockSize = requestedBlock > 0 ? std::min(requestedBlock, nContacts) : nContacts;
-  const int nBlocks = (nContacts + blockSize - 1) / blockSize;
-  auto blockEnd = [&](int blk) { return std::min(nContacts, (blk + 1) * blockSize); };
+  const int blockSize = requestedBlock > 0 ? std::min(requestedBlock, nSwept) : nSwept;
+  const int nBlocks = nSwept > 0 ? (nSwept + blockSize - 1) / blockSize : 0;
+  auto blockEnd = [&](int blk) { return std::min(nSwept, (blk + 1) * blockSize); };
+  const int tail = nBlocks;  // the block of the joined contacts, [nSwept, tailEnd)
+  int tailEnd = nSwept;
   // Only the movable bodies that some contact touches change during the solve, so
   // only they are extrapolated: while the first layers land, most grains of a
   // deposit have no contact, and a pass over all bodies every sweep cost more than
@@ -155,18 +192,19 @@ template<int Dim> SolveReport solve(ContactProblem<Dim>& p, const SolverSettings
   // The velocities are affine in the impulses, so a contact of another block adds
   // its impulse step times the difference of the two blocks' factors to that body:
   // crossContacts lists those contacts and the home blocks of their bodies.
-  std::vector<int> movedBodies, movedBegin(nBlocks + 1, 0);
+  std::vector<int> movedBodies, movedBegin(nBlocks + 2, 0);  // the tail's last
   struct CrossContact {
     int contact, block;
     int homeA, homeB;  // the home blocks of a and b; -1 where it is the contact's own block
   };
   std::vector<CrossContact> crossContacts;
   std::vector<BodyVelocity> previousBodies;
+  constexpr int kUntouched = -1;
+  std::vector<int> homeBlock;
   if (nesterov) {
     previousImpulse.resize(nContacts);
-    for (int k = 0; k < nContacts; ++k) previousImpulse[k] = p.contacts[k].impulse;
-    constexpr int kUntouched = -1;
-    std::vector<int> homeBlock(nBodies, kUntouched);
+    for (int k = 0; k < nSwept; ++k) previousImpulse[k] = p.contacts[k].impulse;
+    homeBlock.assign(nBodies, kUntouched);
     for (int blk = 0; blk < nBlocks; ++blk)
       for (int k = blk * blockSize; k < blockEnd(blk); ++k)
         for (const int body : {p.contacts[k].a, p.contacts[k].b})
@@ -175,6 +213,7 @@ template<int Dim> SolveReport solve(ContactProblem<Dim>& p, const SolverSettings
     for (int k = 0; k < nBodies; ++k)
       if (homeBlock[k] != kUntouched) ++movedBegin[homeBlock[k] + 1];
     for (int blk = 0; blk < nBlocks; ++blk) movedBegin[blk + 1] += movedBegin[blk];
+    movedBegin[nBlocks + 1] = movedBegin[nBlocks];
     movedBodies.resize(movedBegin[nBlocks]);
     std::vector<int> fill(movedBegin.begin(), movedBegin.end() - 1);
     for (int k = 0; k < nBodies; ++k)
@@ -195,15 +234,48 @@ template<int Dim> SolveReport solve(ContactProblem<Dim>& p, const SolverSettings
     double beta = 0.0;        // factor of the last extrapolation
     double changeNorm = 0.0;  // of the current sweep
   };
-  std::vector<NesterovBlock> blocks(nesterov ? nBlocks : 0);
+  std::vector<NesterovBlock> blocks(nesterov ? nBlocks + 1 : 0);  // and the tail
   bool extrapolateImpulses = false;  // the impulses' step is pending (see the sweep)
   // SolverSettings::quietBlockRevisit: quiet[blk] after a sweep in which the block
   // converged on its own; swept[blk] whether the current sweep visits it.
   const int revisit = nBlocks > 1 ? std::max(0, settings.quietBlockRevisit) : 0;
   // every block is swept on these; the others skip the quiet blocks
-  auto fullSweep = [&](int iter) { return revisit == 0 || iter % revisit == 0 || iter == settings.maxIterations; };
-  std::vector<unsigned char> quiet(nBlocks, 0), swept(nBlocks, 1);
-  for (int iter = 1; iter <= settings.maxIterations; ++iter) {
+  auto fullSweep = [&](int iter) { return revisit == 0 || iter % revisit == 0 || iter == maxSweeps; };
+  std::vector<unsigned char> quiet(nBlocks + 1, 0), swept(nBlocks + 1, 1);
+  // the dormant contacts that the current velocities close join the tail
+  auto joinDormant = [&] {
+    bool joined = false;
+    for (int k = tailEnd; k < nContacts; ++k) {
+      const auto& c = p.contacts[k];
+      if (c.gapAtTheta + p.hTheta * (bodies[c.b].v - bodies[c.a].v).dot(c.normal) > 0.0) continue;
+      std::swap(p.contacts[k], p.contacts[tailEnd]);
+      std::swap(openedWithImpulse[k], openedWithImpulse[tailEnd]);
+      if (!order.empty()) std::swap(order[k], order[tailEnd]);
+      if (nesterov) {
+        // as at the start: a movable body without a home gets the tail's, and the
+        // contact corrects the bodies homed elsewhere; its step starts from here
+        const auto& joining = p.contacts[tailEnd];
+        previousImpulse[tailEnd] = joining.impulse;  // zero
+        for (const int body : {joining.a, joining.b})
+          if (homeBlock[body] == kUntouched && (bodies[body].invMass > 0.0 || bodies[body].invInertia > 0.0)) {
+            homeBlock[body] = tail;
+            movedBodies.push_back(body);
+            previousBodies.push_back(BodyVelocity{bodies[body].v, bodies[body].w});
+            ++movedBegin[tail + 1];
+          }
+        auto other = [&](int body) {
+          return homeBlock[body] == kUntouched || homeBlock[body] == tail ? -1 : homeBlock[body];
+        };
+        const int homeA = other(joining.a), homeB = other(joining.b);
+        if (homeA >= 0 || homeB >= 0) crossContacts.push_back(CrossContact{tailEnd, tail, homeA, homeB});
+      }
+      ++tailEnd;
+      ++report.dormantJoined;
+      joined = true;
+    }
+    return joined;
+  };
+  for (int iter = 1; iter <= maxSweeps; ++iter) {
     double changeNorm = 0.0, impulseNorm = 0.0;
     double largestStatusChange = 0.0;  // weighted change of a contact that opened or closed
     int closed = 0;
@@ -211,12 +283,13 @@ template<int Dim> SolveReport solve(ContactProblem<Dim>& p, const SolverSettings
     bool everyBlockSwept = true;  // also on other sweeps while no block is quiet (a problem solved in a few sweeps)
     const bool backward = settings.sweepOrder == SolverSettings::SweepOrder::backward ||
                           (settings.sweepOrder == SolverSettings::SweepOrder::symmetric && iter % 2 == 0);
-    for (int blockVisit = 0; blockVisit < nBlocks; ++blockVisit) {
-      const int blk = backward ? nBlocks - 1 - blockVisit : blockVisit;
+    for (int blockVisit = 0; blockVisit <= nBlocks; ++blockVisit) {
+      const int blk = backward ? nBlocks - blockVisit : blockVisit;
       swept[blk] = full || !quiet[blk];
       everyBlockSwept = everyBlockSwept && swept[blk];
       if (!swept[blk]) continue;
-      const int first = blk * blockSize, count = blockEnd(blk) - first;
+      const int first = blk == tail ? nSwept : blk * blockSize;
+      const int count = (blk == tail ? tailEnd : blockEnd(blk)) - first;
       report.contactUpdates += count;
       const double beta = nesterov ? blocks[blk].beta : 0.0;
       double blockChange = 0.0, blockImpulseNorm = 0.0;
@@ -298,22 +371,26 @@ template<int Dim> SolveReport solve(ContactProblem<Dim>& p, const SolverSettings
         if (statusChanges) largestStatusChange = std::max(largestStatusChange, change);
       }
       if (nesterov) blocks[blk].changeNorm = blockChange;
-      quiet[blk] = revisit > 0 && !blockStatusChanged &&
+      quiet[blk] = revisit > 0 && blk != tail && !blockStatusChanged &&
                    blockChange <= settings.tolerance * settings.tolerance * blockImpulseNorm;
     }
-    report.iterations = iter;
+    ++report.iterations;
     report.residual = impulseNorm > 0.0 ? std::sqrt(changeNorm / impulseNorm) : (changeNorm > 0.0 ? 1.0 : 0.0);
     // the guard (SolverSettings): a contact that opened or closed by more than the
     // tolerance of a typical closed contact's impulse
     const double typicalSize = impulseNorm / std::max(1, closed);
     const bool statusChanged = largestStatusChange > settings.tolerance * settings.tolerance * typicalSize;
-    if (everyBlockSwept && report.residual <= settings.tolerance && !statusChanged) {
+    // dormant contacts join before this sweep's extrapolation, while the bodies are
+    // those of the impulses
+    const bool stop = everyBlockSwept && report.residual <= settings.tolerance && !statusChanged;
+    const bool joined = (stop || (iter & (iter - 1)) == 0) && joinDormant();
+    if (stop && !joined) {
       report.converged = true;
       break;
     }
     if (nesterov) {
       const bool nextFull = fullSweep(iter + 1);
-      for (int blk = 0; blk < nBlocks; ++blk) {
+      for (int blk = 0; blk <= nBlocks; ++blk) {  // the tail too
         NesterovBlock& block = blocks[blk];
         block.beta = 0.0;
         const bool sweptNext = nextFull || !quiet[blk];
@@ -335,7 +412,7 @@ template<int Dim> SolveReport solve(ContactProblem<Dim>& p, const SolverSettings
         block.previousChange = block.changeNorm;
       }
       extrapolateImpulses = true;  // with these factors, in the next sweep
-      for (int blk = 0; blk < nBlocks; ++blk) {
+      for (int blk = 0; blk <= nBlocks; ++blk) {
         const double beta = blocks[blk].beta;
         for (int m = movedBegin[blk]; m < movedBegin[blk + 1]; ++m) {
           SolverBody<Dim>& b = bodies[movedBodies[m]];
@@ -374,6 +451,59 @@ template<int Dim> SolveReport solve(ContactProblem<Dim>& p, const SolverSettings
       bodies[movedBodies[m]].w = previousBodies[m].w;
     }
   }
+}
+
+// releaseInputs: see detail::solveNlgsReleasingInputs
+template<int Dim> SolveReport solve(ContactProblem<Dim>& p, const SolverSettings& settings, bool releaseInputs) {
+  SolveReport report;
+
+  const int nBodies = static_cast<int>(p.velocity.size());
+  std::vector<SolverBody<Dim>> bodies(nBodies);
+  for (int k = 0; k < nBodies; ++k)
+    bodies[k] = SolverBody<Dim>{p.velocity[k], p.angularVelocity[k], p.invMass[k], p.invInertia[k]};
+  if (releaseInputs) {
+    std::vector<VecT<Dim>>().swap(p.velocity);
+    std::vector<AngVecT<Dim>>().swap(p.angularVelocity);
+    std::vector<double>().swap(p.invMass);
+    std::vector<double>().swap(p.invInertia);
+  }
+  auto copyBack = [&] {
+    if (releaseInputs) {
+      p.velocity.resize(nBodies);
+      p.angularVelocity.resize(nBodies);
+    }
+    for (int k = 0; k < nBodies; ++k) {
+      p.velocity[k] = bodies[k].v;
+      p.angularVelocity[k] = bodies[k].w;
+    }
+  };
+  for (const auto& c : p.contacts) applyImpulse(bodies[c.a], bodies[c.b], c, c.tangents(), c.impulse, c.friction > 0.0);
+
+  const int nContacts = static_cast<int>(p.contacts.size());
+  std::vector<unsigned char> openedWithImpulse(nContacts, 0);
+  std::vector<int> order;  // order[i]: the original position of the contact at i during the sweeps
+  int nSwept = nContacts;
+  using Dormancy = SolverSettings::DormantContacts;
+  const bool dormancy = settings.dormantContacts == Dormancy::on ||
+                        (settings.dormantContacts == Dormancy::automatic && Dim == 2);
+  if (dormancy) {
+    // SolverSettings::dormantContacts: the contacts that take part move, in their
+    // order, before the dormant ones for the sweeps, and all go back after.
+    std::vector<unsigned char> takesPart(nContacts);
+    nSwept = 0;
+    for (int k = 0; k < nContacts; ++k) {
+      const auto& c = p.contacts[k];
+      const VecT<Dim> va = bodies[c.a].v, vb = bodies[c.b].v;
+      const double margin = kDormantMargin * p.hTheta * (va.norm() + vb.norm());
+      takesPart[k] = (c.impulse.array() != 0.0).any() || c.gapAtTheta + p.hTheta * (vb - va).dot(c.normal) <= margin;
+      nSwept += takesPart[k];
+    }
+    order.resize(nContacts);
+    for (int k = 0, swept = 0, dormant = nSwept; k < nContacts; ++k) order[takesPart[k] ? swept++ : dormant++] = k;
+    gatherInPlace(p.contacts, order);
+  }
+  sweepContacts(p, nSwept, bodies, openedWithImpulse, order, settings, report);
+  if (!order.empty()) scatterInPlace(p.contacts, order);
   for (const auto& c : p.contacts) report.activeContacts += c.impulse[0] > 0.0;
   copyBack();
   return report;

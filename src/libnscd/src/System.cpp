@@ -512,6 +512,7 @@ template<int Dim> StepReport System<Dim>::step(double h) {
   const SolveReport solve = detail::solveNlgsReleasingInputs(problem_, settings_.solver);
   report.iterations = solve.iterations;
   report.contactUpdates = solve.contactUpdates;
+  report.dormantJoined = solve.dormantJoined;
   report.residual = solve.residual;
   report.converged = solve.converged;
   report.activeContacts = solve.activeContacts;

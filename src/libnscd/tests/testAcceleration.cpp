@@ -303,3 +303,97 @@ TEST(SweepOrder, PileSolvedInEveryOrder3D) { checkSweepOrders<3>(); }
 TEST(Acceleration, Tower2D) { checkTower<2>(); }
 
 }  // namespace
+
+// SolverSettings::dormantContacts, on a chain: grain 0 runs at 1 m/s into a row of
+// grains at rest 1 um apart, all plastic (e = 0). At the start only the first
+// contact closes; every other one is dormant, and each joins the sweeps only once
+// the grains before it move. The end of the step: the whole row moving at v / N,
+// momentum conserved, the same as with every contact swept; for plain NLGS,
+// Nesterov, Nesterov per block of 2 contacts (the joined contacts' corrections
+// across blocks) and quiet blocks. Without the joins the row would part after grain 1.
+// The default (automatic) is on in 2D and off in 3D.
+template<int Dim> void checkDormantChain() {
+  using Dormancy = nscd::SolverSettings::DormantContacts;
+  using Vec = nscd::VecT<Dim>;
+  const int count = 8;
+  const double r = 0.01, gap = 1e-6, speed = 1.0, h = 1e-3;
+  struct Variant {
+    const char* name;
+    Acceleration acceleration;
+    int blockContacts, quietRevisit;
+  };
+  for (const Variant& variant : {Variant{"plain", Acceleration::none, 0, 0},
+                                 Variant{"Nesterov", Acceleration::nesterov, 0, 0},
+                                 Variant{"Nesterov per block of 2", Acceleration::nesterov, 2, 0},
+                                 Variant{"Nesterov per block of 2, quiet blocks", Acceleration::nesterov, 2, 4}}) {
+    std::vector<Vec> end[2];
+    for (const Dormancy dormancy : {Dormancy::off, Dormancy::on, Dormancy::automatic}) {
+      const bool dormant = dormancy == Dormancy::on || (dormancy == Dormancy::automatic && Dim == 2);
+      nscd::System<Dim> sys;
+      auto& solver = sys.settings().solver;
+      solver.tolerance = 1e-12;
+      solver.maxIterations = 100000;
+      solver.acceleration = variant.acceleration;
+      solver.nesterovBlockContacts = variant.blockContacts;
+      solver.quietBlockRevisit = variant.quietRevisit;
+      solver.dormantContacts = dormancy;
+      const int mat = sys.addMaterial(2500.0);
+      sys.setContactLaw(mat, mat, 0.4, 0.0);
+      for (int k = 0; k < count; ++k) {
+        Vec x = Vec::Zero();
+        x[0] = k * (2.0 * r + gap);
+        Vec v = Vec::Zero();
+        v[0] = k == 0 ? speed : 0.0;
+        sys.addGrain(x, r, mat, v);
+      }
+      const nscd::StepReport report = sys.step(h);
+      ASSERT_TRUE(report.converged) << variant.name;
+      EXPECT_EQ(report.contacts, count - 1) << variant.name;
+      EXPECT_EQ(report.activeContacts, count - 1) << variant.name;
+      if (dormant) EXPECT_EQ(report.dormantJoined, count - 2) << variant.name << ": every contact but the first joined";
+      else EXPECT_EQ(report.dormantJoined, 0) << variant.name;
+      Vec momentum = Vec::Zero();
+      for (int k = 0; k < count; ++k) {
+        EXPECT_NEAR(sys.velocity(k)[0], speed / count, 1e-9) << variant.name << ", grain " << k;
+        momentum += sys.mass(k) * sys.velocity(k);
+        if (dormancy != Dormancy::automatic) end[dormant].push_back(sys.velocity(k));
+      }
+      EXPECT_NEAR(momentum[0], sys.mass(0) * speed, 1e-15 * sys.mass(0) * speed) << variant.name;
+    }
+    for (int k = 0; k < count; ++k)
+      EXPECT_LT((end[1][k] - end[0][k]).norm(), 1e-10) << variant.name << ", grain " << k;
+  }
+}
+
+// On the pile: the same solution with and without dormant contacts (the law at every
+// contact, the velocities those of the impulses, in 2D the same motion), in fewer local
+// solves than sweeps x contacts with one block and no quiet blocks.
+template<int Dim> void checkDormantPile() {
+  const nscd::ContactProblem<Dim> problem = pileProblem<Dim>();
+  const long nContacts = static_cast<long>(problem.contacts.size());
+  nscd::SolverSettings settings;
+  settings.tolerance = 1e-12;
+  settings.maxIterations = 200000;
+  settings.nesterovBlockContacts = 0;
+  settings.dormantContacts = nscd::SolverSettings::DormantContacts::off;
+  nscd::ContactProblem<Dim> all = problem, dormant = problem;
+  ASSERT_TRUE(nscd::solveNlgs(all, settings).converged);
+  settings.dormantContacts = nscd::SolverSettings::DormantContacts::on;
+  const nscd::SolveReport report = nscd::solveNlgs(dormant, settings);
+  ASSERT_TRUE(report.converged);
+  checkContactLaw<Dim>(dormant, "dormant contacts");
+  EXPECT_LT(velocityInconsistency(problem, dormant), 1e-12);
+  EXPECT_LT(report.contactUpdates, report.iterations * nContacts) << "no contact was dormant";
+  double worst = 0.0;
+  for (std::size_t k = 0; k < problem.velocity.size(); ++k)
+    worst = std::max(worst, (dormant.velocity[k] - all.velocity[k]).norm());
+  if (Dim == 2) EXPECT_LT(worst, 1e-9) << "largest end-of-step velocity difference to all contacts swept (m/s)";
+  std::printf("pile %dD, dormant contacts: %d sweeps, %.2f of the local solves of full sweeps, %d joined, "
+              "max |v - v_all| = %.2e m/s\n", Dim, report.iterations,
+              double(report.contactUpdates) / (double(report.iterations) * nContacts), report.dormantJoined, worst);
+}
+
+TEST(DormantContacts, ChainJoinsOneByOne2D) { checkDormantChain<2>(); }
+TEST(DormantContacts, ChainJoinsOneByOne3D) { checkDormantChain<3>(); }
+TEST(DormantContacts, PileMatchesAllContactsSwept2D) { checkDormantPile<2>(); }
+TEST(DormantContacts, PileMatchesAllContactsSwept3D) { checkDormantPile<3>(); }

@@ -83,6 +83,22 @@ struct SolverSettings {
   // windows N = 1e5, 15-20 % fewer local solves per step (4 % at N = 1e3, where there
   // are one or two blocks), with the contact-law error at the stop no larger.
   int quietBlockRevisit = 4;
+  // Dormant contacts: a contact without impulse whose predicted gap exceeds a margin
+  // at the start of the solve (the warm start applied) takes no part in the sweeps.
+  // After sweeps 1, 2, 4, 8, ... and when the stopping test is met, every dormant
+  // contact that the current velocities close (predicted gap <= 0 with P = 0) joins
+  // them, in a block of its own at the end of the sweep, and the solve goes on. So
+  // the solution satisfies the same law and stopping test at every contact (a
+  // dormant one has P = 0 and is open), and only the contacts that need it are
+  // swept. Why: the alert distance must catch every pair that could close within the
+  // step at the fastest grain's speed, so while layers land most contacts handed to
+  // the solver are open and stay so, and the sweeps revisited them hundreds of times.
+  // automatic (default): on in 2D, off in 3D. Measured on the deposit windows
+  // (benchmarks/dryDeposit/README.md, CPU per grain-step, N = 1e3 / 1e5): 2D -16 % /
+  // -22 %, half the local solves; 3D -12 % / +9 %: at N = 1e5 the contacts that join
+  // raise the sweeps from 78 to 117 per step, and no margin tried avoided it.
+  enum class DormantContacts { automatic, on, off };
+  DormantContacts dormantContacts = DormantContacts::automatic;
 };
 
 struct SolveReport {
@@ -90,7 +106,8 @@ struct SolveReport {
   double residual = 0.0;
   bool converged = true;
   int activeContacts = 0;  // contacts with a non-zero normal impulse
-  long contactUpdates = 0;  // local solves done: iterations x contacts less the quiet blocks' skipped ones
+  long contactUpdates = 0;  // local solves done: over the sweeps, the contacts swept (not the dormant ones, nor the quiet blocks)
+  int dormantJoined = 0;    // dormant contacts that joined the sweeps (SolverSettings::dormantContacts)
 };
 
 // Orthonormal tangent basis of a unit normal (Duff et al. 2017, "Building an

@@ -64,6 +64,7 @@ struct StepReport {
   int activeContacts = 0;  // contacts with a positive normal impulse
   int iterations = 0;      // NLGS sweeps
   long contactUpdates = 0; // NLGS local solves (SolveReport::contactUpdates)
+  int dormantJoined = 0;   // SolveReport::dormantJoined
   double residual = 0.0;   // see SolverSettings for the measure
   bool converged = true;
   double maxInterpenetration = 0.0;  // predicted end-of-step, after projection (m)
