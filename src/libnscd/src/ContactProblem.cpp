@@ -153,9 +153,9 @@ constexpr double kDormantMargin = 0.5;
 // start and [nSwept, size) are dormant (SolverSettings::dormantContacts): after
 // sweeps 1, 2, 4, 8, ... and when the stopping test is met, every dormant contact
 // that the current velocities close joins the sweeps (then the solve goes on). It
-// is moved to the end of the swept range, into the tail, a block of its own (with
-// its own Nesterov sequence, never quiet), and order (the contacts' original positions, if
-// not empty) and openedWithImpulse (the local solve's cycle-lock counters) move
+// is moved to the end of the swept range, into the tail: a block of its own, with
+// its own Nesterov sequence, never quiet. order (the contacts' original positions,
+// if not empty) and openedWithImpulse (the local solve's cycle-lock counters) move
 // alike. Sets the report's sweeps, local solves, residual and converged.
 template<int Dim>
 void sweepContacts(ContactProblem<Dim>& p, const int nSwept, std::vector<SolverBody<Dim>>& bodies,

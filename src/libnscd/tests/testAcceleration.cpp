@@ -13,14 +13,16 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <string>
 
 namespace {
 
 using Acceleration = nscd::SolverSettings::Acceleration;
 
-// A lattice of grains dropped into a box of planes, stepped until it is a dense
-// frictional pile; returns the last step's contact problem.
-template<int Dim> nscd::ContactProblem<Dim> pileProblem() {
+// The scene of the pile problems: a lattice of grains dropped into a box of planes,
+// stepped 150 times (a dense frictional pile, still collapsing); returns the next
+// step's contact problem, warm start included.
+template<int Dim> nscd::ContactProblem<Dim> pileScene() {
   using Vec = nscd::VecT<Dim>;
   nscd::System<Dim> sys;
   sys.settings().solver.tolerance = 1e-6;
@@ -53,6 +55,15 @@ template<int Dim> nscd::ContactProblem<Dim> pileProblem() {
   return sys.lastContactProblem();
 }
 
+std::string pileFile(int dim) { return std::string(NSCD_TEST_DATA_DIR) + "/pile" + std::to_string(dim) + "d.txt"; }
+
+// The pile problem the tests solve: pileScene's, read from tests/data. A file, not
+// the scene itself: the pile is collapsing, so its problem depends on every rounding
+// of the 150 steps before, and any change to the library's arithmetic gave the tests
+// another problem (between steps 140 and 150 the 2D pile has 66 to 113 contacts with
+// an impulse). Written by the disabled test PileData.Write (see there).
+template<int Dim> nscd::ContactProblem<Dim> pileProblem() { return nscd::readContactProblem<Dim>(pileFile(Dim)); }
+
 // The contact law on a solved problem, relative velocities evaluated here.
 template<int Dim> void checkContactLaw(const nscd::ContactProblem<Dim>& p, const char* which) {
   using Vec = nscd::VecT<Dim>;
@@ -70,8 +81,9 @@ template<int Dim> void checkContactLaw(const nscd::ContactProblem<Dim>& p, const
     ASSERT_GE(pn, 0.0) << which;
     ASSERT_LE(pt.norm(), c.friction * pn * (1.0 + 1e-12)) << which;
     if (pn == 0.0) {
-      // open: the predicted gap stays positive
-      EXPECT_GE(c.gapAtTheta + p.hTheta * un, -1e-12) << which;
+      // open (the predicted gap stays positive), or closed and separating: Signorini
+      // with P_n = 0 (ContactProblem: the law)
+      if (c.gapAtTheta + p.hTheta * un < -1e-12) EXPECT_GE(un, c.targetNormalVelocity - vTol) << which;
       continue;
     }
     EXPECT_NEAR(un, c.targetNormalVelocity, vTol) << which;
@@ -302,7 +314,6 @@ TEST(SweepOrder, PileSolvedInEveryOrder2D) { checkSweepOrders<2>(); }
 TEST(SweepOrder, PileSolvedInEveryOrder3D) { checkSweepOrders<3>(); }
 TEST(Acceleration, Tower2D) { checkTower<2>(); }
 
-}  // namespace
 
 // SolverSettings::dormantContacts, on a chain: grain 0 runs at 1 m/s into a row of
 // grains at rest 1 um apart, all plastic (e = 0). At the start only the first
@@ -397,3 +408,13 @@ TEST(DormantContacts, ChainJoinsOneByOne2D) { checkDormantChain<2>(); }
 TEST(DormantContacts, ChainJoinsOneByOne3D) { checkDormantChain<3>(); }
 TEST(DormantContacts, PileMatchesAllContactsSwept2D) { checkDormantPile<2>(); }
 TEST(DormantContacts, PileMatchesAllContactsSwept3D) { checkDormantPile<3>(); }
+
+// Regenerates tests/data/pile2d.txt and pile3d.txt from pileScene (run with
+// --gtest_also_run_disabled_tests --gtest_filter=PileData.*); the files in the
+// repository were written at commit 40c0d9f.
+TEST(PileData, DISABLED_Write) {
+  nscd::writeContactProblem<2>(pileScene<2>(), pileFile(2));
+  nscd::writeContactProblem<3>(pileScene<3>(), pileFile(3));
+}
+
+}  // namespace
