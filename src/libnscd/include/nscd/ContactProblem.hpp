@@ -91,8 +91,8 @@ struct SolverSettings {
   // the solution satisfies the same law and stopping test at every contact (a
   // dormant one has P = 0 and is open), and only the contacts that need it are
   // swept. Why: the alert distance must catch every pair that could close within the
-  // step at the fastest grain's speed, so while layers land most contacts handed to
-  // the solver are open and stay so, and the sweeps revisited them hundreds of times.
+  // step at the fastest grain's speed, so while layers land about half the contacts
+  // handed to the solver are open and stay so, and every sweep revisited them.
   // automatic (default): on in 2D, off in 3D. Measured on the deposit windows
   // (benchmarks/dryDeposit/README.md, CPU per grain-step, N = 1e3 / 1e5): 2D -16 % /
   // -22 %, half the local solves; 3D -12 % / +9 %: at N = 1e5 the contacts that join
