@@ -50,6 +50,19 @@ nscd_case() {
     printf 'load_start %s\nload_end %s\n' "$load_start" "$(cut -d' ' -f1 /proc/loadavg)" >"$runs/$name.load"
 }
 
+# need_liggghts: Debian's liggghts, installed when missing (as root), for the side-by-side runs (6b)
+need_liggghts() {
+    command -v liggghts >/dev/null && return
+    if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null; then
+        echo "== installing liggghts (Debian package)"
+        DEBIAN_FRONTEND=noninteractive apt-get install -y liggghts >"$build/apt-liggghts.log" 2>&1 \
+            || { tail "$build/apt-liggghts.log"; exit 1; }
+    else
+        echo "liggghts not found: apt-get install -y liggghts (as root)" >&2
+        exit 1
+    fi
+}
+
 # liggghts_case n [seed [name]]: the LIGGGHTS deposit of the same initial grains
 liggghts_case() {
     local n=$1 seed=${2:-1}
