@@ -118,24 +118,11 @@ template<class T> void gatherInPlace(std::vector<T>& items, const std::vector<in
   }
 }
 
-// The inverse of gatherInPlace: items[source[i]] <- items[i].
-template<class T> void scatterInPlace(std::vector<T>& items, const std::vector<int>& source) {
-  std::vector<bool> done(items.size(), false);
-  for (std::size_t start = 0; start < items.size(); ++start) {
-    if (done[start]) continue;
-    T carried = items[start];
-    std::size_t j = start;
-    while (true) {
-      done[j] = true;
-      const std::size_t to = static_cast<std::size_t>(source[j]);
-      if (to == start) {
-        items[start] = carried;
-        break;
-      }
-      std::swap(carried, items[to]);
-      j = to;
-    }
-  }
+// The predicted end-of-step gap of a contact with P = 0 (ContactProblem: the law).
+template<int Dim>
+double gapWithoutImpulse(const ContactProblem<Dim>& p, const std::vector<SolverBody<Dim>>& bodies,
+                         const typename ContactProblem<Dim>::Contact& c) {
+  return c.gapAtTheta + p.hTheta * (bodies[c.b].v - bodies[c.a].v).dot(c.normal);
 }
 
 constexpr unsigned char kCyclesBeforeLock = 3;  // see the local solve
@@ -155,11 +142,10 @@ constexpr double kDormantMargin = 0.5;
 // that the current velocities close joins the sweeps (then the solve goes on). It
 // is moved to the end of the swept range, into the tail: a block of its own, with
 // its own Nesterov sequence, never quiet. order (the contacts' original positions,
-// if not empty) and openedWithImpulse (the local solve's cycle-lock counters) move
-// alike. Sets the report's sweeps, local solves, residual and converged.
+// if not empty) moves alike. Sets the report's sweeps, local solves, residual and converged.
 template<int Dim>
 void sweepContacts(ContactProblem<Dim>& p, const int nSwept, std::vector<SolverBody<Dim>>& bodies,
-                   std::vector<unsigned char>& openedWithImpulse, std::vector<int>& order,
+                   std::vector<int>& order,
                    const SolverSettings& settings, SolveReport& report) {
   using LocalVec = typename ContactProblem<Dim>::LocalVec;
   const double omega = settings.relaxation;
@@ -167,6 +153,8 @@ void sweepContacts(ContactProblem<Dim>& p, const int nSwept, std::vector<SolverB
   const int nBodies = static_cast<int>(bodies.size());
   report.converged = nContacts == 0;
   if (report.converged) return;
+  // the local solve's cycle-lock counters; a dormant contact's are 0 until it joins
+  std::vector<unsigned char> openedWithImpulse(nContacts, 0);
   const int maxSweeps = settings.maxIterations;
   const bool nesterov = settings.acceleration == SolverSettings::Acceleration::nesterov;
   std::vector<LocalVec> previousImpulse;
@@ -247,9 +235,8 @@ void sweepContacts(ContactProblem<Dim>& p, const int nSwept, std::vector<SolverB
     bool joined = false;
     for (int k = tailEnd; k < nContacts; ++k) {
       const auto& c = p.contacts[k];
-      if (c.gapAtTheta + p.hTheta * (bodies[c.b].v - bodies[c.a].v).dot(c.normal) > 0.0) continue;
+      if (gapWithoutImpulse(p, bodies, c) > 0.0) continue;
       std::swap(p.contacts[k], p.contacts[tailEnd]);
-      std::swap(openedWithImpulse[k], openedWithImpulse[tailEnd]);
       if (!order.empty()) std::swap(order[k], order[tailEnd]);
       if (nesterov) {
         // as at the start: a movable body without a home gets the tail's, and the
@@ -480,7 +467,6 @@ template<int Dim> SolveReport solve(ContactProblem<Dim>& p, const SolverSettings
   for (const auto& c : p.contacts) applyImpulse(bodies[c.a], bodies[c.b], c, c.tangents(), c.impulse, c.friction > 0.0);
 
   const int nContacts = static_cast<int>(p.contacts.size());
-  std::vector<unsigned char> openedWithImpulse(nContacts, 0);
   std::vector<int> order;  // order[i]: the original position of the contact at i during the sweeps
   int nSwept = nContacts;
   using Dormancy = SolverSettings::DormantContacts;
@@ -493,17 +479,22 @@ template<int Dim> SolveReport solve(ContactProblem<Dim>& p, const SolverSettings
     nSwept = 0;
     for (int k = 0; k < nContacts; ++k) {
       const auto& c = p.contacts[k];
-      const VecT<Dim> va = bodies[c.a].v, vb = bodies[c.b].v;
-      const double margin = kDormantMargin * p.hTheta * (va.norm() + vb.norm());
-      takesPart[k] = (c.impulse.array() != 0.0).any() || c.gapAtTheta + p.hTheta * (vb - va).dot(c.normal) <= margin;
+      const double margin = kDormantMargin * p.hTheta * (bodies[c.a].v.norm() + bodies[c.b].v.norm());
+      takesPart[k] = (c.impulse.array() != 0.0).any() || gapWithoutImpulse(p, bodies, c) <= margin;
       nSwept += takesPart[k];
     }
     order.resize(nContacts);
     for (int k = 0, swept = 0, dormant = nSwept; k < nContacts; ++k) order[takesPart[k] ? swept++ : dormant++] = k;
     gatherInPlace(p.contacts, order);
   }
-  sweepContacts(p, nSwept, bodies, openedWithImpulse, order, settings, report);
-  if (!order.empty()) scatterInPlace(p.contacts, order);
+  sweepContacts(p, nSwept, bodies, order, settings, report);
+  if (!order.empty()) {
+    // back to the problem's order: a gather by the inverse permutation, made once the
+    // sweeps have freed their arrays (4 B per contact, less than Nesterov's 16 B)
+    std::vector<int> inverse(nContacts);
+    for (int i = 0; i < nContacts; ++i) inverse[order[i]] = i;
+    gatherInPlace(p.contacts, inverse);
+  }
   for (const auto& c : p.contacts) report.activeContacts += c.impulse[0] > 0.0;
   copyBack();
   return report;
