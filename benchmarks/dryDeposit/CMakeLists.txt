@@ -39,3 +39,10 @@ target_include_directories(updateCost PRIVATE "${NSCD_INCLUDE_DIR}")
 target_link_libraries(updateCost PRIVATE "${NSCD_LIBRARY}" Eigen3::Eigen)
 set_target_properties(updateCost PROPERTIES BUILD_RPATH "${NSCD_LIBNSCD}/lib")
 target_compile_options(updateCost PRIVATE -Wall -Wextra)
+
+# subproblem: a dumped problem solved whole and in windows with prescribed boundaries
+add_executable(subproblem subproblem.cpp)
+target_include_directories(subproblem PRIVATE "${NSCD_INCLUDE_DIR}")
+target_link_libraries(subproblem PRIVATE "${NSCD_LIBRARY}" Eigen3::Eigen)
+set_target_properties(subproblem PROPERTIES BUILD_RPATH "${NSCD_LIBNSCD}/lib")
+target_compile_options(subproblem PRIVATE -Wall -Wextra)

@@ -32,6 +32,10 @@
 //       SolverSettings::quietBlockRevisit (default: the library's; 0: every block every sweep).
 //   deposit ... --dormant 0|1
 //       SolverSettings::dormantContacts off|on (default: the library's automatic; 0: every contact in every sweep).
+//   deposit ... --periodic
+//       periodic side boundaries (System::setPeriodicity over the footprint) instead of
+//       the side walls: the floor is the only wall, so every N has the same physics
+//       per column (no wall-supported narrow box at N = 1e3).
 //   deposit ... --skin S
 //       StepSettings::skin, the Verlet skin of the neighbour search in m (default: the library's).
 //   deposit --dim 3 --replay FILE [--tol 1e-4] [--max-iter N] [--ref-tol 1e-10] [--ref-max-iter N]
@@ -95,6 +99,7 @@ struct Options {
   int refMaxIter = 200000;  // --ref-max-iter: its sweep cap
   bool initOnly = false;
   bool trace = false;  // one line per step on stderr
+  bool periodic = false;  // --periodic: side boundaries periodic instead of walls
   double window = 0.0; // > 0: also report the cost of the steps up to this physical time
 };
 
@@ -450,19 +455,30 @@ template<int Dim> int run(const Options& o, const Geometry& g, const std::vector
     for (int d = 0; d < Dim; ++d) x[d] = row[d];
     sys.addGrain(x, row[Dim], glass);
   }
-  // box of planes: floor, side walls; open top
+  // box of planes: floor, side walls (or periodic sides); open top
   if constexpr (Dim == 3) {
     sys.addPlane({0, 0, 0}, {0, 0, 1}, glass);
-    sys.addPlane({0, 0, 0}, {1, 0, 0}, glass);
-    sys.addPlane({g.lx, 0, 0}, {-1, 0, 0}, glass);
-    sys.addPlane({0, 0, 0}, {0, 1, 0}, glass);
-    sys.addPlane({0, g.ly, 0}, {0, -1, 0}, glass);
+    if (!o.periodic) {
+      sys.addPlane({0, 0, 0}, {1, 0, 0}, glass);
+      sys.addPlane({g.lx, 0, 0}, {-1, 0, 0}, glass);
+      sys.addPlane({0, 0, 0}, {0, 1, 0}, glass);
+      sys.addPlane({0, g.ly, 0}, {0, -1, 0}, glass);
+    }
     sys.setGravity({0, 0, -kGravity});
   } else {
     sys.addPlane({0, 0}, {0, 1}, glass);
-    sys.addPlane({0, 0}, {1, 0}, glass);
-    sys.addPlane({g.lx, 0}, {-1, 0}, glass);
+    if (!o.periodic) {
+      sys.addPlane({0, 0}, {1, 0}, glass);
+      sys.addPlane({g.lx, 0}, {-1, 0}, glass);
+    }
     sys.setGravity({0, -kGravity});
+  }
+  if (o.periodic) {
+    nscd::Periodicity<Dim> sides;
+    for (int d = 0; d + 1 < Dim; ++d) sides.periodic[d] = true;
+    sides.hi[0] = g.lx;
+    if constexpr (Dim == 3) sides.hi[1] = g.ly;
+    sys.setPeriodicity(sides);
   }
   const double setupSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
 
@@ -623,6 +639,7 @@ Options parse(int argc, char** argv) {
     else if (a == "--ref-max-iter") o.refMaxIter = std::stoi(next());
     else if (a == "--init-only") o.initOnly = true;
     else if (a == "--trace") o.trace = true;
+    else if (a == "--periodic") o.periodic = true;
     else if (a == "--window") o.window = std::stod(next());
     else throw std::runtime_error("unknown option " + a);
   }

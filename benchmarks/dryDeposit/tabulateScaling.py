@@ -38,28 +38,32 @@ print("- every case: h = 1e-3 s, NLGS tolerance 1e-4 (cap 2000), mu = 0.4, e = 0
       "time loop.\n")
 
 for dim in (3, 2):
-    base = read("depth_%dd_1000" % dim)
     for series, title in (("depth", "constant bed depth (footprint grows with N)"),
-                          ("similar", "self-similar box (every dimension grows with N)")):
+                          ("similar", "self-similar box (every dimension grows with N)"),
+                          ("periodic", "constant bed depth, periodic sides instead of side walls")):
+        # the self-similar series starts from the constant-depth box: they share N = 1e3
+        first = "periodic" if series == "periodic" else "depth"
+        base = read("%s_%dd_1000" % (first, dim))
         print("## %dD, %s\n" % (dim, title))
         print("| N | layers | footprint | CPU us/grain-step, median (range; repeats) | wall us/grain-step, median "
-              "| NLGS sweeps/step | contacts max | detection share | peak RSS - baseline per grain (B) "
-              "| the same, warm baseline (B) | CPU cost / N=1e3 |")
-        print("|---|---|---|---|---|---|---|---|---|---|---|")
+              "| NLGS sweeps/step | contact updates/grain-step | ns/update | contacts max | detection share "
+              "| peak RSS - baseline per grain (B) | the same, warm baseline (B) | CPU cost / N=1e3 |")
+        print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
         rows = []
         for n in (1000, 10000, 100000):
-            v = read("depth_%dd_%d" % (dim, n)) if (n == 1000 or series == "depth") else read(
-                "%s_%dd_%d" % (series, dim, n))
+            v = read("%s_%dd_%d" % (first if n == 1000 else series, dim, n))
             if v is None:
-                print("| %d | failed or not run | | | | | | | | | |" % n)
+                print("| %d | failed or not run | | | | | | | | | | | |" % n)
                 continue
             ratio = float(v["window_cpu_us_per_grain_step"]) / float(base["window_cpu_us_per_grain_step"]) \
                 if base else float("nan")
             foot = v["nx"] + ("x" + v["nx"] if dim == 3 else "")
-            print("| %s | %s | %s | %.3g (%.3g-%.3g; %d) | %.3g | %.0f | %s | %.2f | %.0f | %s | %.2fx |" % (
+            print("| %s | %s | %s | %.3g (%.3g-%.3g; %d) | %.3g | %.0f | %.0f | %.1f | %s | %.2f | %.0f | %s | %.2fx |" % (
                 v["n"], v["layers"], foot, float(v["window_cpu_us_per_grain_step"]), v["cpu_min"], v["cpu_max"],
                 v["repeats"],
-                float(v["window_us_per_grain_step"]), float(v["window_nlgs_mean"]), v["contacts_max"],
+                float(v["window_us_per_grain_step"]), float(v["window_nlgs_mean"]),
+                float(v["window_contact_updates_mean"]) / float(v["n"]), float(v["ns_per_contact_update"]),
+                v["contacts_max"],
                 float(v["window_share_detection"]), float(v["bytes_per_grain"]),
                 "%.0f" % float(v["bytes_per_grain_warm"]) if "bytes_per_grain_warm" in v else "n/a", ratio))
             rows.append(v)

@@ -253,6 +253,7 @@ void Foam::GrainCloud<Dim>::readSettings()
     using SolverSettings = nscd::SolverSettings;
     using Acceleration = SolverSettings::Acceleration;
     using Dormancy = SolverSettings::DormantContacts;
+    using SweepOrder = SolverSettings::SweepOrder;
     readChoice
     (
         "acceleration",
@@ -270,6 +271,17 @@ void Foam::GrainCloud<Dim>::readSettings()
             {"off", Dormancy::off}
         },
         settings.solver.dormantContacts
+    );
+    readChoice
+    (
+        "sweepOrder",
+        std::initializer_list<std::pair<const char*, SweepOrder>>
+        {
+            {"forward", SweepOrder::forward},
+            {"backward", SweepOrder::backward},
+            {"symmetric", SweepOrder::symmetric}
+        },
+        settings.solver.sweepOrder
     );
     // Optional counts: absent means libnscd's default (SolverSettings)
     auto readCount = [&solver](const word& entry, const char* meaning, int& count)
@@ -298,6 +310,53 @@ void Foam::GrainCloud<Dim>::readSettings()
         "quietBlockRevisit",
         "a number of sweeps >= 0 (0: every block every sweep)",
         settings.solver.quietBlockRevisit
+    );
+    readCount
+    (
+        "reorderInterval",
+        "a number of steps >= 0 (0: never reorder)",
+        settings.reorderInterval
+    );
+    readCount
+    (
+        "maxProjectionIterations",
+        "a number of sweeps >= 0 (0: no position projection)",
+        settings.maxProjectionIterations
+    );
+    // Optional lengths and fractions: absent means libnscd's default (StepSettings)
+    auto readPositive =
+        [&solver](const word& entry, const char* meaning, double& setting)
+    {
+        if (!solver.found(entry))
+        {
+            return;
+        }
+        const scalar value = solver.get<scalar>(entry);
+        if (!(value > 0) || !std::isfinite(value))
+        {
+            FatalIOErrorInFunction(solver)
+                << "Entry '" << entry << "': expected " << meaning
+                << ", found " << value << exit(FatalIOError);
+        }
+        setting = value;
+    };
+    readPositive
+    (
+        "skin",
+        "a length > 0 (m; absent: half the smallest radius)",
+        settings.skin
+    );
+    readPositive
+    (
+        "penetrationTolerance",
+        "a fraction of the smaller radius > 0",
+        settings.penetrationTolerance
+    );
+    readPositive
+    (
+        "overlapTolerance",
+        "a fraction of the smaller radius > 0",
+        settings.overlapTolerance
     );
     if
     (

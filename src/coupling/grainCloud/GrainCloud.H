@@ -39,6 +39,21 @@ Description
                                     // or none (plain NLGS); default:
                                     // libnscd's (nesterov); see
                                     // benchmarks/dryDeposit/solver.md
+            // Optional, absent: libnscd's default (SolverSettings and
+            // StepSettings in libnscd's headers say what each does)
+            nesterovBlockContacts 2048; // >= 0; 0: one block; absent:
+                                    // 2048 in 2D, one block in 3D
+            quietBlockRevisit 4;    // >= 0; 0: every block every sweep
+            dormantContacts automatic; // automatic | on | off
+            sweepOrder      forward; // forward | backward | symmetric
+            skin            5e-4;   // [m] > 0, Verlet skin of the search;
+                                    // absent: half the smallest radius
+            reorderInterval 100;    // >= 0 steps between spatial reorders
+            penetrationTolerance 1e-3; // > 0, of the smaller radius:
+                                    // more is removed by the projection
+            overlapTolerance 1e-3;  // > 0, of the smaller radius: more at
+                                    // the start is an input error
+            maxProjectionIterations 200; // >= 0; 0: no projection
         }
         maxGrainDisplacement 0.1;   // per grain sub-step, in smallest radii
         maxSubSteps     100;
