@@ -276,7 +276,7 @@ nscd::SolverSettings::Acceleration acceleration(const std::string& name) {
 }
 
 nscd::SolverSettings::DormantContacts dormancy(int flag) {
-  return flag != 0 ? nscd::SolverSettings::DormantContacts::on : nscd::SolverSettings::DormantContacts::off;
+  return flag == 1 ? nscd::SolverSettings::DormantContacts::on : nscd::SolverSettings::DormantContacts::off;
 }
 
 nscd::SolverSettings::SweepOrder sweepOrder(const std::string& name) {
@@ -634,7 +634,10 @@ Options parse(int argc, char** argv) {
     else if (a == "--block") o.block = std::stoi(next());
     else if (a == "--skin") o.skin = std::stod(next());
     else if (a == "--quiet-revisit") o.quietRevisit = std::stoi(next());
-    else if (a == "--dormant") o.dormant = std::stoi(next());
+    else if (a == "--dormant") {
+      o.dormant = std::stoi(next());
+      if (o.dormant != 0 && o.dormant != 1) throw std::runtime_error("--dormant takes 0 (off) or 1 (on)");
+    }
     else if (a == "--ref-tol") o.refTol = std::stod(next());
     else if (a == "--ref-max-iter") o.refMaxIter = std::stoi(next());
     else if (a == "--init-only") o.initOnly = true;

@@ -35,6 +35,9 @@ struct Foam::GrainCloud<Dim>::Engine
     List<vector> force;
     scalarField beta;
     List<vector> Ufluid;
+    // Whether setFluidForces was ever called: only then does evolve compute
+    // what the coupling reads back (dragVelocities, held); a dry run skips it
+    bool coupled = false;
 };
 
 
@@ -1016,6 +1019,7 @@ void Foam::GrainCloud<Dim>::setFluidForces
     engine_->force = force;
     engine_->beta = beta;
     engine_->Ufluid = Ufluid;
+    engine_->coupled = true;
 }
 
 
@@ -1092,6 +1096,10 @@ void Foam::GrainCloud<Dim>::evolve(const scalar deltaT)
         report_.timeContact += r.timeAssembly + r.timeSolve;
         report_.timeUpdate += r.timeUpdate;
 
+        if (!engine_->coupled)
+        {
+            continue;
+        }
         const nscd::Grains<Dim>& grains = sys.grains();
         const std::vector<int>& ids = sys.stableIds();
         for (label k = 0; k < grains.size(); ++k)

@@ -101,12 +101,14 @@ protected:
 
         //- Of the last evolve: the mean over its sub-steps of each grain's
         //  end-of-sub-step velocity, which is what the implicit drag acted
-        //  on (the step's drag impulse is deltaT beta (Ufluid - it))
+        //  on (the step's drag impulse is deltaT beta (Ufluid - it)); zero
+        //  until fluid forces have been set (a dry run does not compute it)
         List<vector> dragVelocities_;
 
         //- Of the last evolve: whether pressed contacts linked the grain to
         //  a wall in any sub-step (libnscd System::heldGrains: pressed means a
-        //  normal impulse above the contact solver's tolerance times the largest)
+        //  normal impulse above the contact solver's tolerance times the
+        //  largest); false until fluid forces have been set, like the above
         boolList held_;
 
         //- Of the last evolve: the fluid force on each grain, the explicit
