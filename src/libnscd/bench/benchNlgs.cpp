@@ -2,7 +2,9 @@
 // NLGS throughput on a dense packing: contact updates per second on one core.
 // A touching periodic lattice (every grain has 2 Dim neighbours) with random
 // velocities, Morton ordered by the System; its contact problem is solved with a
-// fixed number of sweeps (tolerance 0) and timed. Not run by ctest.
+// fixed number of sweeps (tolerance 0) and timed. The rate counts the local solves
+// actually done (SolveReport::contactUpdates): dormant contacts and quiet blocks
+// (2D defaults) are not swept every sweep. Not run by ctest.
 #include "nscd/nscd.hpp"
 
 #include <chrono>
@@ -44,21 +46,23 @@ template<int Dim> void bench(int perSide, int sweeps, double friction) {
   nscd::ContactProblem<Dim> work = problem;
   nscd::solveNlgs(work, settings);  // warm-up
   const int repeats = 9;  // best of several: the machine may be shared
-  double best = 1e300, bestCpu = 1e300;  // wall and CPU time per sweep
+  double best = 1e300, bestCpu = 1e300;  // wall and CPU time per local solve
+  nscd::SolveReport solved;
   for (int rep = 0; rep < repeats; ++rep) {
     work = problem;
     const auto t0 = std::chrono::steady_clock::now();
     const std::clock_t c0 = std::clock();
-    const nscd::SolveReport solved = nscd::solveNlgs(work, settings);
+    solved = nscd::solveNlgs(work, settings);
     const double cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    best = std::min(best, seconds / solved.iterations);
-    bestCpu = std::min(bestCpu, cpu / solved.iterations);
+    best = std::min(best, seconds / solved.contactUpdates);
+    bestCpu = std::min(bestCpu, cpu / solved.contactUpdates);
   }
-  std::printf("%dD  grains %7d  contacts %8zu  friction %.1f  sweep %.3f ms  %.3g contact updates/s wall,"
-              " %.3g per CPU second  (step: detection %.3f s, assembly %.3f s)\n",
-              Dim, count, problem.contacts.size(), friction, 1e3 * best, problem.contacts.size() / best,
-              problem.contacts.size() / bestCpu, report.timeDetection, report.timeAssembly);
+  std::printf("%dD  grains %7d  contacts %8zu  friction %.1f  %d sweeps, %.1f local solves per contact  %.3g contact"
+              " updates/s wall, %.3g per CPU second  (step: detection %.3f s, assembly %.3f s)\n",
+              Dim, count, problem.contacts.size(), friction, solved.iterations,
+              double(solved.contactUpdates) / problem.contacts.size(), 1.0 / best, 1.0 / bestCpu,
+              report.timeDetection, report.timeAssembly);
 }
 
 }  // namespace
