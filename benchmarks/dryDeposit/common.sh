@@ -52,15 +52,7 @@ nscd_case() {
 
 # need_liggghts: Debian's liggghts, installed when missing (as root), for the side-by-side runs (6b)
 need_liggghts() {
-    command -v liggghts >/dev/null && return
-    if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null; then
-        echo "== installing liggghts (Debian package)"
-        DEBIAN_FRONTEND=noninteractive apt-get install -y liggghts >"$build/apt-liggghts.log" 2>&1 \
-            || { tail "$build/apt-liggghts.log"; exit 1; }
-    else
-        echo "liggghts not found: apt-get install -y liggghts (as root)" >&2
-        exit 1
-    fi
+    command -v liggghts >/dev/null || "$project/bin/nscdInstallPackages" liggghts || exit 1
 }
 
 # liggghts_case n [seed [name]]: the LIGGGHTS deposit of the same initial grains
