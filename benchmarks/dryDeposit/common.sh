@@ -50,7 +50,7 @@ nscd_case() {
     printf 'load_start %s\nload_end %s\n' "$load_start" "$(cut -d' ' -f1 /proc/loadavg)" >"$runs/$name.load"
 }
 
-# need_liggghts: Debian's liggghts, installed when missing (as root), for the side-by-side runs (6b)
+# need_liggghts: Debian's liggghts, installed when missing (bin/nscdInstallPackages), for the side-by-side runs (6b)
 need_liggghts() {
     command -v liggghts >/dev/null || "$project/bin/nscdInstallPackages" liggghts || exit 1
 }

@@ -20,6 +20,7 @@
 #include <cmath>
 #include <initializer_list>
 #include <string>
+#include <type_traits>
 #include <utility>
 
 // * * * * * * * * * * * * * * * * Engine  * * * * * * * * * * * * * * * * * //
@@ -286,80 +287,78 @@ void Foam::GrainCloud<Dim>::readSettings()
         },
         settings.solver.sweepOrder
     );
-    // Optional counts: absent means libnscd's default (SolverSettings)
-    auto readCount = [&solver](const word& entry, const char* meaning, int& count)
+    // Optional numbers: absent means libnscd's default (SolverSettings,
+    // StepSettings); a value outside the valid range is fatal
+    auto readNumber =
+        [&solver](const word& entry, const char* meaning, auto& setting, auto valid)
     {
         if (!solver.found(entry))
         {
             return;
         }
-        const label value = solver.get<label>(entry);
-        if (value < 0)
+        using Number = std::decay_t<decltype(setting)>;
+        using Read =
+            std::conditional_t<std::is_integral<Number>::value, label, scalar>;
+        const Read value = solver.get<Read>(entry);
+        if (!valid(value))
         {
             FatalIOErrorInFunction(solver)
                 << "Entry '" << entry << "': expected " << meaning
                 << ", found " << value << exit(FatalIOError);
         }
-        count = value;
+        setting = Number(value);
     };
-    readCount
+    const auto atLeastZero = [](const label value) { return value >= 0; };
+    const auto positive =
+        [](const scalar value) { return value > 0 && std::isfinite(value); };
+    readNumber
     (
         "nesterovBlockContacts",
         "a number of contacts >= 0 (0: one block)",
-        settings.solver.nesterovBlockContacts
+        settings.solver.nesterovBlockContacts,
+        atLeastZero
     );
-    readCount
+    readNumber
     (
         "quietBlockRevisit",
         "a number of sweeps >= 0 (0: every block every sweep)",
-        settings.solver.quietBlockRevisit
+        settings.solver.quietBlockRevisit,
+        atLeastZero
     );
-    readCount
+    readNumber
     (
         "reorderInterval",
         "a number of steps >= 0 (0: never reorder)",
-        settings.reorderInterval
+        settings.reorderInterval,
+        atLeastZero
     );
-    readCount
+    readNumber
     (
         "maxProjectionIterations",
         "a number of sweeps >= 0 (0: no position projection)",
-        settings.maxProjectionIterations
+        settings.maxProjectionIterations,
+        atLeastZero
     );
-    // Optional lengths and fractions: absent means libnscd's default (StepSettings)
-    auto readPositive =
-        [&solver](const word& entry, const char* meaning, double& setting)
-    {
-        if (!solver.found(entry))
-        {
-            return;
-        }
-        const scalar value = solver.get<scalar>(entry);
-        if (!(value > 0) || !std::isfinite(value))
-        {
-            FatalIOErrorInFunction(solver)
-                << "Entry '" << entry << "': expected " << meaning
-                << ", found " << value << exit(FatalIOError);
-        }
-        setting = value;
-    };
-    readPositive
+    readNumber
     (
         "skin",
         "a length > 0 (m; absent: half the smallest radius)",
-        settings.skin
+        settings.skin,
+        positive
     );
-    readPositive
+    readNumber
     (
         "penetrationTolerance",
         "a fraction of the smaller radius > 0",
-        settings.penetrationTolerance
+        settings.penetrationTolerance,
+        positive
     );
-    readPositive
+    readNumber
     (
         "overlapTolerance",
         "a fraction of the smaller radius > 0",
-        settings.overlapTolerance
+        settings.overlapTolerance,
+        positive
     );
     if
     (
