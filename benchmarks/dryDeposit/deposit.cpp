@@ -50,6 +50,8 @@
 // the lowest coordinate of the vertical axis (z in 3D, y in 2D); the top is open.
 #include <nscd/System.hpp>
 
+#include "heapCounter.hpp"
+
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -445,6 +447,9 @@ template<int Dim> int run(const Options& o, const Geometry& g, const std::vector
   // ---- warm baseline (bytes_per_grain_warm): rss0 plus the fixed costs of a first step
   warmUp<Dim>(o, rows);
   const long rss0Warm = maxRssKiB();
+  // ---- heap baseline (heap_bytes_per_grain): the driver's own blocks; the warm-up's are freed
+  const long long heap0 = heapLiveBytes();
+  heapResetPeak();
   const auto wall0 = std::chrono::steady_clock::now();
 
   nscd::System<Dim> sys(stepSettings(o));
@@ -537,10 +542,10 @@ template<int Dim> int run(const Options& o, const Geometry& g, const std::vector
     }
     if (o.trace)
       std::fprintf(stderr, "step %ld t %.4f contacts %d active %d iter %d residual %.3e conv %d pen %.3e proj %d vmax %.4g"
-                   " rebuilt %d maxrss_kib %ld updates %ld dormant_joined %d\n",
+                   " rebuilt %d maxrss_kib %ld heap_kib %lld updates %ld dormant_joined %d\n",
                    steps, sys.time(), r.contacts, r.activeContacts, r.iterations, r.residual, int(r.converged),
                    r.maxInterpenetration, r.projectionIterations, maxSpeed, int(r.neighbourListRebuilt), maxRssKiB(),
-                   r.contactUpdates, r.dormantJoined);
+                   heapLiveBytes() >> 10, r.contactUpdates, r.dormantJoined);
     if (sys.time() >= tMinRest && maxSpeed < o.vrest) {
       atRest = true;
       break;
@@ -549,6 +554,7 @@ template<int Dim> int run(const Options& o, const Geometry& g, const std::vector
   const double loopSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - loop0).count();
   const double loopCpuSeconds = cpuSeconds() - cpu0;
   const long rss1 = maxRssKiB();
+  const long long heap1 = heapPeakBytes();
 
   // How well the last step's contact solve holds the bed: the upward impulse the
   // walls gave the grains over the weight's impulse m g h (1 for a bed at rest and
@@ -592,6 +598,9 @@ template<int Dim> int run(const Options& o, const Geometry& g, const std::vector
   std::printf("rss_baseline_kib %ld\nrss_peak_kib %ld\nbytes_per_grain %.1f\n", rss0, rss1,
               1024.0 * double(rss1 - rss0) / g.n);
   std::printf("rss_warm_baseline_kib %ld\nbytes_per_grain_warm %.1f\n", rss0Warm, 1024.0 * double(rss1 - rss0Warm) / g.n);
+  if (heapCounterActive())
+    std::printf("heap_baseline_bytes %lld\nheap_peak_bytes %lld\nheap_bytes_per_grain %.1f\n", heap0, heap1,
+                double(heap1 - heap0) / g.n);
   if (windowSteps > 0)
     std::printf("window_time %.6g\nwindow_steps %ld\nwindow_wall_seconds %.6g\nwindow_cpu_seconds %.6g\n"
                 "window_us_per_grain_step %.6g\nwindow_cpu_us_per_grain_step %.6g\nwindow_nlgs_mean %.4g\n"

@@ -44,20 +44,21 @@ for dim in (3, 2):
     print("## 6a. libnscd, %dD %s\n" % (dim, what))
     print("| N | steps | physical time (s) | at rest | wall (s) | CPU (s) | CPU us/grain-step | "
           "NLGS sweeps/step mean (max) | steps not converged | detection share | max interpenetration / r_min | "
-          "peak RSS - baseline per grain (B) | packing fraction | load start / end |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+          "peak heap - baseline per grain (B) | peak RSS - baseline per grain (B) | packing fraction | load start / end |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     rows = []
     for n in sizes:
         r = nscd(dim, n)
         if not r:
-            print("| %d | failed or not run | | | | | | | | | | | | |" % n)
+            print("| %d | failed or not run | | | | | | | | | | | | | |" % n)
             continue
         rows.append(r)
-        print("| %d | %d | %s | %s | %s | %s | %s | %s (%d) | %d | %s | %s | %s | %s | %s / %s |" % (
+        print("| %d | %d | %s | %s | %s | %s | %s | %s (%d) | %d | %s | %s | %s | %s | %s | %s / %s |" % (
             r["n"], r["steps"], f(r["physical_time"]), "yes" if r["at_rest"] else "no (time cap)",
             f(r["wall_seconds"]), f(r["cpu_seconds"]), f(r["cpu_us_per_grain_step"]), f(r["nlgs_mean"], "%.0f"),
             r["nlgs_max"], r["not_converged_steps"], f(r["share_detection"], "%.2f"),
-            f(r["max_interpenetration_over_rmin"], "%.2e"), f(r["bytes_per_grain"], "%.0f"),
+            f(r["max_interpenetration_over_rmin"], "%.2e"), f(r.get("heap_bytes_per_grain"), "%.0f"),
+            f(r["bytes_per_grain"], "%.0f"),
             f(r["phi"], "%.3f") if r["at_rest"] else f(r["phi"], "(%.3f, not settled)"),
             f(r.get("load_start"), "%.2f"), f(r.get("load_end"), "%.2f")))
     print("\nCommon window: the first %g s of physical time of every run (the N = 1e5 run stops there):\n" % window)

@@ -47,24 +47,27 @@ for dim in (3, 2):
         print("## %dD, %s\n" % (dim, title))
         print("| N | layers | footprint | CPU us/grain-step, median (range; repeats) | wall us/grain-step, median "
               "| NLGS sweeps/step | contact updates/grain-step | ns/update | contacts max | detection share "
-              "| peak RSS - baseline per grain (B) | the same, warm baseline (B) | CPU cost / N=1e3 |")
-        print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+              "| peak heap - baseline per grain (B) | peak RSS - baseline per grain (B) | the same, warm baseline (B) "
+              "| CPU cost / N=1e3 |")
+        print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
         rows = []
         for n in (1000, 10000, 100000):
             v = read("%s_%dd_%d" % (first if n == 1000 else series, dim, n))
             if v is None:
-                print("| %d | failed or not run | | | | | | | | | | | |" % n)
+                print("| %d | failed or not run | | | | | | | | | | | | |" % n)
                 continue
             ratio = float(v["window_cpu_us_per_grain_step"]) / float(base["window_cpu_us_per_grain_step"]) \
                 if base else float("nan")
             foot = v["nx"] + ("x" + v["nx"] if dim == 3 else "")
-            print("| %s | %s | %s | %.3g (%.3g-%.3g; %d) | %.3g | %.0f | %.0f | %.1f | %s | %.2f | %.0f | %s | %.2fx |" % (
+            print("| %s | %s | %s | %.3g (%.3g-%.3g; %d) | %.3g | %.0f | %.0f | %.1f | %s | %.2f | %s | %.0f | %s | %.2fx |" % (
                 v["n"], v["layers"], foot, float(v["window_cpu_us_per_grain_step"]), v["cpu_min"], v["cpu_max"],
                 v["repeats"],
                 float(v["window_us_per_grain_step"]), float(v["window_nlgs_mean"]),
                 float(v["window_contact_updates_mean"]) / float(v["n"]), float(v["ns_per_contact_update"]),
                 v["contacts_max"],
-                float(v["window_share_detection"]), float(v["bytes_per_grain"]),
+                float(v["window_share_detection"]),
+                "%.0f" % float(v["heap_bytes_per_grain"]) if "heap_bytes_per_grain" in v else "n/a",
+                float(v["bytes_per_grain"]),
                 "%.0f" % float(v["bytes_per_grain_warm"]) if "bytes_per_grain_warm" in v else "n/a", ratio))
             rows.append(v)
         print()
