@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <iomanip>
 #include <limits>
 #include <numeric>
@@ -38,6 +39,88 @@ void releaseFreedHeapPages(std::size_t freedBytes) {
 
 using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// The frictionless position projection (StepSettings::penetrationTolerance): grain
+// corrections that close the predicted end-of-step overlaps, by Gauss-Seidel on the
+// contacts' projection multipliers (dual coordinate ascent on the mass-weighted
+// least correction), until no contact is off by more than `bound` x the smaller
+// radius: overlapping by more, or held apart by more with a multiplier. Only the
+// contacts that need it are visited, in passes in the contacts' order: the first
+// holds the overlaps beyond the bound, and a grain the projection moves puts its
+// contacts back in the current pass (if they come later) or the next. A sweep over
+// every contact per pass made one deep overlap cost every contact as many times as
+// that overlap needed passes (the 2D deposit window at N = 1e5: 72 passes in the 54
+// steps that project, ~7 % of the step). Returns the number of passes.
+template<int Dim>
+int projectPositions(const std::vector<typename ContactProblem<Dim>::Contact>& contacts,
+                     const std::vector<double>& gapEnd, const Grains<Dim>& grains, double bound, int maxPasses,
+                     std::vector<VecT<Dim>>& correction) {
+  const int n = static_cast<int>(grains.radius.size());
+  const int nContacts = static_cast<int>(contacts.size());
+  auto movable = [&](int body) { return body < n && !grains.fixed[body]; };
+  auto allowed = [&](const typename ContactProblem<Dim>::Contact& c) {
+    return bound * std::min(grains.radius[c.a], c.b < n ? grains.radius[c.b] : grains.radius[c.a]);
+  };
+  // the contacts of each movable grain
+  std::vector<int> begin(n + 1, 0);
+  for (const auto& c : contacts)
+    for (int body : {c.a, c.b})
+      if (movable(body)) ++begin[body + 1];
+  std::partial_sum(begin.begin(), begin.end(), begin.begin());
+  std::vector<int> ofGrain(begin[n]);
+  {
+    std::vector<int> cursor(begin.begin(), begin.end() - 1);
+    for (int ic = 0; ic < nContacts; ++ic)
+      for (int body : {contacts[ic].a, contacts[ic].b})
+        if (movable(body)) ofGrain[cursor[body]++] = ic;
+  }
+  std::vector<double> lambda(nContacts, 0.0);
+  std::vector<unsigned char> queued(nContacts, 0);
+  std::vector<int> pass, next;  // pass: a min-heap of contact indices
+  for (int ic = 0; ic < nContacts; ++ic)
+    if (gapEnd[ic] < -allowed(contacts[ic])) {
+      next.push_back(ic);
+      queued[ic] = 1;
+    }
+  int passes = 0;
+  while (!next.empty() && passes < maxPasses) {
+    ++passes;
+    pass.swap(next);
+    std::make_heap(pass.begin(), pass.end(), std::greater<int>());
+    while (!pass.empty()) {
+      std::pop_heap(pass.begin(), pass.end(), std::greater<int>());
+      const int ic = pass.back();
+      pass.pop_back();
+      queued[ic] = 0;
+      const auto& c = contacts[ic];
+      const double g = gapEnd[ic] + (correction[c.b] - correction[c.a]).dot(c.normal);
+      const double limit = allowed(c);
+      if (!(g < -limit || (lambda[ic] > 0.0 && g > limit))) continue;
+      const double invA = movable(c.a) ? 1.0 / grains.mass[c.a] : 0.0;
+      const double invB = movable(c.b) ? 1.0 / grains.mass[c.b] : 0.0;
+      const double newLambda = std::max(0.0, lambda[ic] - g / (invA + invB));
+      const double dLambda = newLambda - lambda[ic];
+      lambda[ic] = newLambda;
+      correction[c.b] += (invB * dLambda) * c.normal;
+      correction[c.a] -= (invA * dLambda) * c.normal;
+      for (int body : {c.a, c.b}) {
+        if (!movable(body)) continue;
+        for (int m = begin[body]; m < begin[body + 1]; ++m) {
+          const int other = ofGrain[m];
+          if (queued[other]) continue;
+          queued[other] = 1;
+          if (other > ic) {
+            pass.push_back(other);
+            std::push_heap(pass.begin(), pass.end(), std::greater<int>());
+          } else {
+            next.push_back(other);
+          }
+        }
+      }
+    }
+  }
+  return passes;
+}
 
 template<int Dim> bool finiteAngular(const AngVecT<Dim>& w) {
   if constexpr (Dim == 2) return std::isfinite(w);
@@ -533,25 +616,9 @@ template<int Dim> StepReport System<Dim>::step(double h) {
   std::vector<Vec> correction;
   if (needsProjection) {
     correction.assign(n + nWalls, Vec::Zero());
-    std::vector<double> lambda(nContacts, 0.0);
-    for (int iter = 1; iter <= settings_.maxProjectionIterations; ++iter) {
-      double worst = 0.0;
-      for (int ic = 0; ic < nContacts; ++ic) {
-        const Contact& c = problem_.contacts[ic];
-        const double invA = grains_.fixed[c.a] ? 0.0 : 1.0 / grains_.mass[c.a];
-        const double invB = c.b >= n || grains_.fixed[c.b] ? 0.0 : 1.0 / grains_.mass[c.b];
-        const double g = gapEnd[ic] + (correction[c.b] - correction[c.a]).dot(c.normal);
-        const double newLambda = std::max(0.0, lambda[ic] - g / (invA + invB));
-        const double dLambda = newLambda - lambda[ic];
-        lambda[ic] = newLambda;
-        correction[c.b] += (invB * dLambda) * c.normal;
-        correction[c.a] -= (invA * dLambda) * c.normal;
-        const double rb = c.b < n ? grains_.radius[c.b] : grains_.radius[c.a];
-        worst = std::max(worst, -g / std::min(grains_.radius[c.a], rb));
-      }
-      report.projectionIterations = iter;
-      if (worst <= 0.1 * settings_.penetrationTolerance) break;
-    }
+    report.projectionIterations = projectPositions<Dim>(problem_.contacts, gapEnd, grains_,
+                                                        0.1 * settings_.penetrationTolerance,
+                                                        settings_.maxProjectionIterations, correction);
   }
   for (int ic = 0; ic < nContacts; ++ic) {
     const Contact& c = problem_.contacts[ic];

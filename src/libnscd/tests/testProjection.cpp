@@ -51,7 +51,7 @@ template<int Dim> void checkTowerProjection() {
   // the test's premise: the contact above grain 4, open before the projection, is
   // closed by it
   EXPECT_LT(gapEnd, 1e-9) << "the gap above grain " << gapAbove << " (m)";
-  std::printf("tower %dD: %d projection sweeps, largest overlap %.2e m, gap above grain %d %.2e m\n", Dim,
+  std::printf("tower %dD: %d projection passes, largest overlap %.2e m, gap above grain %d %.2e m\n", Dim,
               report.projectionIterations, worst, gapAbove, gapEnd);
 }
 

@@ -54,7 +54,7 @@ struct StepSettings {
   // projected Moreau-Jean scheme of Acary, CMAME 256, 2013).
   double overlapTolerance = 1e-3;
   double penetrationTolerance = 1e-3;
-  int maxProjectionIterations = 200;
+  int maxProjectionIterations = 200;  // cap on the projection's passes (0: no projection)
   bool recordContactProblem = false;  // keep the last step's problem for writeLastContactProblem
 };
 
@@ -68,7 +68,7 @@ struct StepReport {
   double residual = 0.0;   // see SolverSettings for the measure
   bool converged = true;
   double maxInterpenetration = 0.0;  // predicted end-of-step, after projection (m)
-  int projectionIterations = 0;
+  int projectionIterations = 0;  // passes of the position projection (0: none needed)
   bool neighbourListRebuilt = false;
   double timeDetection = 0.0, timeAssembly = 0.0, timeSolve = 0.0, timeUpdate = 0.0;  // wall seconds
 };
