@@ -10,17 +10,20 @@ runs = os.environ["SCALING_RUNS"]
 
 
 def read(name):
-    """The case's first repeat, with the window's CPU and wall times replaced by
-    their medians over the repeats (cpu_min / cpu_max: their range)."""
-    repeats = [keyvalues(p, numbers=False) for p in sorted(glob.glob(os.path.join(runs, name + ".r*.log")))]
-    repeats = [v for v in repeats if "window_cpu_us_per_grain_step" in v]
-    if not repeats:
+    """The case's runs (one per seed) as one: every numeric value the median over the
+    seeds (cpu_min / cpu_max: the range of the window's CPU cost; seeds: how many)."""
+    runs_ = [keyvalues(p, numbers=False) for p in sorted(glob.glob(os.path.join(runs, name + ".s*.log")))]
+    runs_ = [v for v in runs_ if "window_cpu_us_per_grain_step" in v]
+    if not runs_:
         return None
-    values = dict(repeats[0])
-    cpu = [float(v["window_cpu_us_per_grain_step"]) for v in repeats]
-    for key in ("window_cpu_us_per_grain_step", "window_us_per_grain_step"):
-        values[key] = statistics.median(float(v[key]) for v in repeats)
-    values["repeats"], values["cpu_min"], values["cpu_max"] = len(repeats), min(cpu), max(cpu)
+    values = dict(runs_[0])
+    for key in values:
+        try:
+            values[key] = statistics.median(float(v[key]) for v in runs_)
+        except (KeyError, ValueError):
+            pass  # a word (backend), or missing from a run
+    cpu = [float(v["window_cpu_us_per_grain_step"]) for v in runs_]
+    values["seeds"], values["cpu_min"], values["cpu_max"] = len(runs_), min(cpu), max(cpu)
     return values
 
 
@@ -35,7 +38,8 @@ print("- libnscd: `%s`; project git HEAD %s; solver acceleration: %s, with the l
     os.environ["SCALING_LIBNSCD"], git_head(os.environ["SCALING_PROJECT"]), os.environ["SCALING_ACCEL"]))
 print("- every case: h = 1e-3 s, NLGS tolerance 1e-4 (cap 2000), mu = 0.4, e = 0; the first 0.06 s of physical "
       "time (60 steps) of the deposit, one case at a time under `nice -n 10`. CPU = user + system time of the "
-      "time loop.\n")
+      "time loop. Each case is run from several initial states (deposit --seed 1, 2, ...; the seeds column), one "
+      "seed per round, and every column is the median over its seeds.\n")
 
 for dim in (3, 2):
     for series, title in (("depth", "constant bed depth (footprint grows with N)"),
@@ -45,7 +49,7 @@ for dim in (3, 2):
         first = "periodic" if series == "periodic" else "depth"
         base = read("%s_%dd_1000" % (first, dim))
         print("## %dD, %s\n" % (dim, title))
-        print("| N | layers | footprint | CPU us/grain-step, median (range; repeats) | wall us/grain-step, median "
+        print("| N | layers | footprint | CPU us/grain-step, median over seeds (range; seeds) | wall us/grain-step, median "
               "| NLGS sweeps/step | contact updates/grain-step | ns/update | contacts max | detection share "
               "| peak heap - baseline per grain (B) | peak RSS - baseline per grain (B) | the same, warm baseline (B) "
               "| CPU cost / N=1e3 |")
@@ -58,10 +62,11 @@ for dim in (3, 2):
                 continue
             ratio = float(v["window_cpu_us_per_grain_step"]) / float(base["window_cpu_us_per_grain_step"]) \
                 if base else float("nan")
-            foot = v["nx"] + ("x" + v["nx"] if dim == 3 else "")
-            print("| %s | %s | %s | %.3g (%.3g-%.3g; %d) | %.3g | %.0f | %.0f | %.1f | %s | %.2f | %s | %.0f | %s | %.2fx |" % (
+            nx = "%.0f" % v["nx"]
+            foot = nx + ("x" + nx if dim == 3 else "")
+            print("| %.0f | %.0f | %s | %.3g (%.3g-%.3g; %d) | %.3g | %.0f | %.0f | %.1f | %.0f | %.2f | %s | %.0f | %s | %.2fx |" % (
                 v["n"], v["layers"], foot, float(v["window_cpu_us_per_grain_step"]), v["cpu_min"], v["cpu_max"],
-                v["repeats"],
+                v["seeds"],
                 float(v["window_us_per_grain_step"]), float(v["window_nlgs_mean"]),
                 float(v["window_contact_updates_mean"]) / float(v["n"]), float(v["ns_per_contact_update"]),
                 v["contacts_max"],
