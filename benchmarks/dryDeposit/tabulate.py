@@ -75,7 +75,8 @@ for dim in (3, 2):
     if base and len(rows) > 1 and "window_steps" in rows[-1]:
         last = rows[-1]
         print("\nGrowth of the CPU cost per grain-step in the window, N = %d -> %d: **%.2fx** (target <= 1.5x); "
-              "wall: %.2fx.\n" % (base["n"], last["n"],
+              "wall: %.2fx. One initial state (seed 1) at each N; `scaling-nesterov.md` and `growthPairs.md` take "
+              "the median over 5 at N = 1e3.\n" % (base["n"], last["n"],
                                   last["window_cpu_us_per_grain_step"] / base["window_cpu_us_per_grain_step"],
                                   last["window_us_per_grain_step"] / base["window_us_per_grain_step"]))
     print()

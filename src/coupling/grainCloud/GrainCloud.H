@@ -53,7 +53,7 @@ Description
                                     // more is removed by the projection
             overlapTolerance 1e-3;  // > 0, of the smaller radius: more at
                                     // the start is an input error
-            maxProjectionIterations 200; // >= 0; 0: no projection
+            maxProjectionIterations 200; // >= 0 passes; 0: no projection
         }
         maxGrainDisplacement 0.1;   // per grain sub-step, in smallest radii
         maxSubSteps     100;

@@ -50,11 +50,12 @@ double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>
 // contacts back in the current pass (if they come later) or the next. A sweep over
 // every contact per pass made one deep overlap cost every contact as many times as
 // that overlap needed passes (the 2D deposit window at N = 1e5: 72 passes in the 54
-// steps that project, ~7 % of the step). Returns the number of passes.
+// steps that project, ~7 % of the step). Returns the number of passes; `visits`
+// counts the contacts looked at, over the passes.
 template<int Dim>
 int projectPositions(const std::vector<typename ContactProblem<Dim>::Contact>& contacts,
                      const std::vector<double>& gapEnd, const Grains<Dim>& grains, double bound, int maxPasses,
-                     std::vector<VecT<Dim>>& correction) {
+                     std::vector<VecT<Dim>>& correction, long& visits) {
   const int n = static_cast<int>(grains.radius.size());
   const int nContacts = static_cast<int>(contacts.size());
   auto movable = [&](int body) { return body < n && !grains.fixed[body]; };
@@ -92,6 +93,7 @@ int projectPositions(const std::vector<typename ContactProblem<Dim>::Contact>& c
       const int ic = pass.back();
       pass.pop_back();
       queued[ic] = 0;
+      ++visits;
       const auto& c = contacts[ic];
       const double g = gapEnd[ic] + (correction[c.b] - correction[c.a]).dot(c.normal);
       const double limit = allowed(c);
@@ -107,7 +109,7 @@ int projectPositions(const std::vector<typename ContactProblem<Dim>::Contact>& c
         if (!movable(body)) continue;
         for (int m = begin[body]; m < begin[body + 1]; ++m) {
           const int other = ofGrain[m];
-          if (queued[other]) continue;
+          if (other == ic || queued[other]) continue;  // ic itself is now within the bound
           queued[other] = 1;
           if (other > ic) {
             pass.push_back(other);
@@ -618,7 +620,8 @@ template<int Dim> StepReport System<Dim>::step(double h) {
     correction.assign(n + nWalls, Vec::Zero());
     report.projectionIterations = projectPositions<Dim>(problem_.contacts, gapEnd, grains_,
                                                         0.1 * settings_.penetrationTolerance,
-                                                        settings_.maxProjectionIterations, correction);
+                                                        settings_.maxProjectionIterations, correction,
+                                                        report.projectionVisits);
   }
   for (int ic = 0; ic < nContacts; ++ic) {
     const Contact& c = problem_.contacts[ic];

@@ -18,7 +18,9 @@ namespace {
 // overlapping and the projection pushes grains 0-4 up into grain 5: the contact
 // between 4 and 5, open before the projection, must take part in it (a projection
 // over the contacts that overlap at its start only leaves grain 4 inside grain 5).
-template<int Dim> void checkTowerProjection() {
+// farGrains more grains rest on the plane far from the tower: the projection must
+// not visit their contacts (StepReport::projectionVisits), nor move them.
+template<int Dim> void checkTowerProjection(int farGrains) {
   using Vec = nscd::VecT<Dim>;
   const int count = 10, gapAbove = 4;
   const double r = 0.01, h = 1e-2, gap = 4.6e-4, tolerance = 1e-6;
@@ -36,6 +38,12 @@ template<int Dim> void checkTowerProjection() {
     ids.push_back(sys.addGrain(height * nscdtest::up<Dim>(), r, mat));
     height += 2.0 * r + (k == gapAbove ? gap : 0.0);
   }
+  std::vector<int> far;
+  for (int k = 0; k < farGrains; ++k) {
+    Vec x = r * nscdtest::up<Dim>();
+    x[0] = (20.0 + 3.0 * k) * r;
+    far.push_back(sys.addGrain(x, r, mat));
+  }
   sys.setGravity(-nscdtest::g * nscdtest::up<Dim>());
   const nscd::StepReport report = sys.step(h);
   ASSERT_FALSE(report.converged);  // one sweep: the projection has work to do
@@ -51,11 +59,19 @@ template<int Dim> void checkTowerProjection() {
   // the test's premise: the contact above grain 4, open before the projection, is
   // closed by it
   EXPECT_LT(gapEnd, 1e-9) << "the gap above grain " << gapAbove << " (m)";
-  std::printf("tower %dD: %d projection passes, largest overlap %.2e m, gap above grain %d %.2e m\n", Dim,
-              report.projectionIterations, worst, gapAbove, gapEnd);
+  // only the tower's contacts (the plane's and 9 between its grains) are visited
+  const int towerContacts = count;
+  EXPECT_GT(report.projectionVisits, 0);
+  EXPECT_LE(report.projectionVisits, long(report.projectionIterations) * towerContacts);
+  for (int id : far) EXPECT_NEAR(sys.position(id)[Dim - 1], r, 1e-12) << "grain " << id << " away from the tower";
+  std::printf("tower %dD beside %d grains: %d projection passes, %ld contacts visited, largest overlap %.2e m, gap above "
+              "grain %d %.2e m\n", Dim, farGrains, report.projectionIterations, report.projectionVisits, worst,
+              gapAbove, gapEnd);
 }
 
-TEST(Projection, TowerAfterOneSweep2D) { checkTowerProjection<2>(); }
-TEST(Projection, TowerAfterOneSweep3D) { checkTowerProjection<3>(); }
+TEST(Projection, TowerAfterOneSweep2D) { checkTowerProjection<2>(0); }
+TEST(Projection, TowerAfterOneSweep3D) { checkTowerProjection<3>(0); }
+TEST(Projection, TowerBesideRestingGrains2D) { checkTowerProjection<2>(100); }
+TEST(Projection, TowerBesideRestingGrains3D) { checkTowerProjection<3>(100); }
 
 }  // namespace

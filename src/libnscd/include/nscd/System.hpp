@@ -69,6 +69,7 @@ struct StepReport {
   bool converged = true;
   double maxInterpenetration = 0.0;  // predicted end-of-step, after projection (m)
   int projectionIterations = 0;  // passes of the position projection (0: none needed)
+  long projectionVisits = 0;     // contacts the projection looked at, over its passes
   bool neighbourListRebuilt = false;
   double timeDetection = 0.0, timeAssembly = 0.0, timeSolve = 0.0, timeUpdate = 0.0;  // wall seconds
 };
