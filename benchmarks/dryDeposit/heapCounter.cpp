@@ -4,7 +4,8 @@
 // place of glibc's malloc family for every library of the process (libnscd, CGAL's
 // containers, libstdc++'s operator new), forward to glibc's own implementation and
 // count malloc_usable_size of each block: the bytes the allocator hands out,
-// padding included, but not its headers, free lists or retained pages. glibc only;
+// padding included, but not its headers, free lists or retained pages (pvalloc, obsolete,
+// is left to glibc and would not be counted). glibc only;
 // elsewhere the counter reports zeros (heapCounterActive() == false).
 #include "heapCounter.hpp"
 
@@ -12,6 +13,7 @@
 
 #if defined(__GLIBC__)
 #include <malloc.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <cerrno>
@@ -84,6 +86,8 @@ void* memalign(std::size_t alignment, std::size_t bytes) {
 }
 
 void* aligned_alloc(std::size_t alignment, std::size_t bytes) { return memalign(alignment, bytes); }
+
+void* valloc(std::size_t bytes) { return memalign(static_cast<std::size_t>(sysconf(_SC_PAGESIZE)), bytes); }
 
 int posix_memalign(void** out, std::size_t alignment, std::size_t bytes) {
   if (alignment % sizeof(void*) != 0 || (alignment & (alignment - 1)) != 0) return EINVAL;
