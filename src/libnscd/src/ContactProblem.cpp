@@ -314,7 +314,12 @@ void sweepContacts(ContactProblem<Dim>& p, const int nSwept, std::vector<SolverB
         const bool signorini = predictedClosed || openedWithImpulse[k] >= kCyclesBeforeLock;
         // W is diag(wn, wt, wt): the normal part decouples, then Coulomb in closed form
         if (signorini) local[0] = std::max(0.0, (c.targetNormalVelocity - uFree[0]) * (1.0 / c.wn));
-        bool tangential = frictional && local[0] > 0.0;
+        // In 2D the tangential part is a few products and a clamp, done for every contact
+        // (open ones get 0): cheaper in a large problem than the branches that would skip
+        // it, whose outcome (open or closed, stick or slide) the branch predictor does not
+        // learn over 1e5 contacts (2D N = 1e5 replay: 26.4 -> 23.1 ns per update; 1e3:
+        // 18.1 -> 18.5). In 3D the basis and the cone's square root are not cheap.
+        bool tangential = Dim == 2 || (frictional && local[0] > 0.0);
         for (int d = 1; d < Dim; ++d) tangential = tangential || c.impulse[d] != 0.0;
         std::array<VecT<Dim>, Dim - 1> tangent;
         if (tangential) {
@@ -322,13 +327,20 @@ void sweepContacts(ContactProblem<Dim>& p, const int nSwept, std::vector<SolverB
           const LocalVec u = relativeVelocity(A, B, c, tangent, true);
           for (int d = 1; d < Dim; ++d) uFree[d] = u[d] - c.wt * c.impulse[d];
         }
-        if (frictional && local[0] > 0.0) {
+        if constexpr (Dim == 2) {
+          // stick, or slide against u_t: a clamp (0 when open or frictionless)
+          const double limit = c.friction * local[0];
+          local[1] = std::clamp(-uFree[1] * (1.0 / c.wt), -limit, limit);
+        } else if (frictional && local[0] > 0.0) {
           double tangentNorm2 = 0.0;
           for (int d = 1; d < Dim; ++d) {
             local[d] = -uFree[d] * (1.0 / c.wt);  // sticking trial
             tangentNorm2 += local[d] * local[d];
           }
           const double limit = c.friction * local[0];
+          // A branch, unlike 2D's clamp: the square root and division on every closed
+          // contact cost more in a small problem (N = 1e3 replays: 17 -> 21-29 ns per
+          // update) than the mispredictions they save in a large one (1e5: 30 -> 28).
           if (tangentNorm2 > limit * limit) {
             const double scale = limit / std::sqrt(tangentNorm2);  // slide against u_t
             for (int d = 1; d < Dim; ++d) local[d] *= scale;
