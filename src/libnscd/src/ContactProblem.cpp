@@ -314,12 +314,13 @@ void sweepContacts(ContactProblem<Dim>& p, const int nSwept, std::vector<SolverB
         const bool signorini = predictedClosed || openedWithImpulse[k] >= kCyclesBeforeLock;
         // W is diag(wn, wt, wt): the normal part decouples, then Coulomb in closed form
         if (signorini) local[0] = std::max(0.0, (c.targetNormalVelocity - uFree[0]) * (1.0 / c.wn));
-        // In 2D the tangential part is a few products and a clamp, done for every contact
-        // (open ones get 0): cheaper in a large problem than the branches that would skip
-        // it, whose outcome (open or closed, stick or slide) the branch predictor does not
-        // learn over 1e5 contacts (2D N = 1e5 replay: 26.4 -> 23.1 ns per update; 1e3:
-        // 18.1 -> 18.5). In 3D the basis and the cone's square root are not cheap.
-        bool tangential = Dim == 2 || (frictional && local[0] > 0.0);
+        // In 2D the tangential part is a few products and a clamp, done for every frictional
+        // contact (open ones get 0): cheaper in a large problem than the branches that would
+        // skip it, whose outcome (open or closed, stick or slide) the branch predictor does
+        // not learn over 1e5 contacts (2D N = 1e5 replay: 26.4 -> 23.1 ns per update; 1e3:
+        // 18.1 -> 18.5). Friction is the same for most contacts of a scene, so that test
+        // is predicted. In 3D the basis and the cone's square root are not cheap.
+        bool tangential = frictional && (Dim == 2 || local[0] > 0.0);
         for (int d = 1; d < Dim; ++d) tangential = tangential || c.impulse[d] != 0.0;
         std::array<VecT<Dim>, Dim - 1> tangent;
         if (tangential) {
@@ -328,9 +329,9 @@ void sweepContacts(ContactProblem<Dim>& p, const int nSwept, std::vector<SolverB
           for (int d = 1; d < Dim; ++d) uFree[d] = u[d] - c.wt * c.impulse[d];
         }
         if constexpr (Dim == 2) {
-          // stick, or slide against u_t: a clamp (0 when open or frictionless)
+          // stick, or slide against u_t: a clamp (0 when open)
           const double limit = c.friction * local[0];
-          local[1] = std::clamp(-uFree[1] * (1.0 / c.wt), -limit, limit);
+          if (frictional) local[1] = std::clamp(-uFree[1] * (1.0 / c.wt), -limit, limit);
         } else if (frictional && local[0] > 0.0) {
           double tangentNorm2 = 0.0;
           for (int d = 1; d < Dim; ++d) {

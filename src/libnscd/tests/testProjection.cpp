@@ -64,9 +64,9 @@ template<int Dim> void checkTowerProjection(int farGrains) {
   EXPECT_GT(report.projectionVisits, 0);
   EXPECT_LE(report.projectionVisits, long(report.projectionIterations) * towerContacts);
   for (int id : far) EXPECT_NEAR(sys.position(id)[Dim - 1], r, 1e-12) << "grain " << id << " away from the tower";
-  std::printf("tower %dD beside %d grains: %d projection passes, %ld contacts visited, largest overlap %.2e m, gap above "
-              "grain %d %.2e m\n", Dim, farGrains, report.projectionIterations, report.projectionVisits, worst,
-              gapAbove, gapEnd);
+  std::printf("tower %dD beside %d grains: %d projection passes, %ld contacts visited, largest overlap %.2e m, "
+              "gap above grain %d %.2e m\n", Dim, farGrains, report.projectionIterations, report.projectionVisits,
+              worst, gapAbove, gapEnd);
 }
 
 TEST(Projection, TowerAfterOneSweep2D) { checkTowerProjection<2>(0); }
