@@ -226,11 +226,6 @@ void Foam::GrainCloud<Dim>::readSettings()
     // Contact solver
     const dictionary& solver = dict_.subDict("contactSolver");
     nscd::StepSettings& settings = sys.settings();
-    settings.solver.tolerance = solver.get<scalar>("tolerance");
-    settings.solver.maxIterations = solver.get<label>("maxIterations");
-    settings.theta = solver.getOrDefault<scalar>("theta", 0.5);
-    settings.solver.relaxation = solver.getOrDefault<scalar>("relaxation", 1);
-    settings.alertDistance = solver.getOrDefault<scalar>("alertDistance", 0);
     // Optional choices: absent means libnscd's default (SolverSettings)
     auto readChoice =
         [&solver](const word& entry, const auto& choices, auto& setting)
@@ -287,12 +282,21 @@ void Foam::GrainCloud<Dim>::readSettings()
         },
         settings.solver.sweepOrder
     );
-    // Optional numbers: absent means libnscd's default (SolverSettings,
-    // StepSettings); a value outside the valid range is fatal
+    // Numbers: an optional one, when absent, keeps libnscd's default
+    // (SolverSettings, StepSettings); a required one, when absent, is fatal
+    // (the dictionary's own message); a value outside the valid range is fatal
+    enum class Presence { required, optional };
     auto readNumber =
-        [&solver](const word& entry, const char* meaning, auto& setting, auto valid)
+        [&solver]
+        (
+            const word& entry,
+            const char* meaning,
+            auto& setting,
+            auto valid,
+            const Presence presence = Presence::optional
+        )
     {
-        if (!solver.found(entry))
+        if (presence == Presence::optional && !solver.found(entry))
         {
             return;
         }
@@ -302,15 +306,53 @@ void Foam::GrainCloud<Dim>::readSettings()
         const Read value = solver.get<Read>(entry);
         if (!valid(value))
         {
+            // Foam::name: as written (0.3), not at the stream's 17 digits
             FatalIOErrorInFunction(solver)
                 << "Entry '" << entry << "': expected " << meaning
-                << ", found " << value << exit(FatalIOError);
+                << ", found " << Foam::name(value) << exit(FatalIOError);
         }
         setting = Number(value);
     };
     const auto atLeastZero = [](const label value) { return value >= 0; };
     const auto positive =
         [](const scalar value) { return value > 0 && std::isfinite(value); };
+    readNumber
+    (
+        "tolerance",
+        "a relative change > 0 (see libnscd's SolverSettings)",
+        settings.solver.tolerance,
+        positive,
+        Presence::required
+    );
+    readNumber
+    (
+        "maxIterations",
+        "a number of sweeps >= 1",
+        settings.solver.maxIterations,
+        [](const label value) { return value >= 1; },
+        Presence::required
+    );
+    readNumber
+    (
+        "theta",
+        "a number in [0.5, 1]",
+        settings.theta,
+        [](const scalar value) { return value >= 0.5 && value <= 1; }
+    );
+    readNumber
+    (
+        "relaxation",
+        "a factor in (0, 2)",
+        settings.solver.relaxation,
+        [](const scalar value) { return value > 0 && value < 2; }
+    );
+    readNumber
+    (
+        "alertDistance",
+        "a length >= 0 (m; 0: 0.05 x the smallest radius)",
+        settings.alertDistance,
+        [](const scalar value) { return value >= 0 && std::isfinite(value); }
+    );
     readNumber
     (
         "nesterovBlockContacts",
@@ -360,19 +402,6 @@ void Foam::GrainCloud<Dim>::readSettings()
         settings.overlapTolerance,
         positive
     );
-    if
-    (
-        !(settings.solver.tolerance > 0)
-     || settings.solver.maxIterations < 1
-     || !(settings.theta >= 0.5 && settings.theta <= 1)
-     || !(settings.solver.relaxation > 0 && settings.solver.relaxation < 2)
-    )
-    {
-        FatalIOErrorInFunction(solver)
-            << "Need tolerance > 0, maxIterations >= 1, 0.5 <= theta <= 1"
-            << " and 0 < relaxation < 2" << exit(FatalIOError);
-    }
-
     maxGrainDisplacement_ = dict_.get<scalar>("maxGrainDisplacement");
     maxSubSteps_ = dict_.get<label>("maxSubSteps");
     if (!(maxGrainDisplacement_ > 0) || maxSubSteps_ < 1)

@@ -29,11 +29,13 @@ Description
                                     // distributor plate, a screen)
         contactSolver
         {
-            tolerance       1e-4;   // NLGS residual (libnscd SolverSettings)
-            maxIterations   1000;
-            theta           0.5;    // optional, Moreau-Jean theta
-            relaxation      1;      // optional
-            alertDistance   0;      // optional [m]; 0: libnscd's choice
+            tolerance       1e-4;   // > 0, NLGS residual (libnscd
+                                    // SolverSettings)
+            maxIterations   1000;   // >= 1 sweeps
+            theta           0.5;    // optional, Moreau-Jean theta in [0.5, 1]
+            relaxation      1;      // optional, in (0, 2)
+            alertDistance   0;      // optional [m] >= 0; 0: libnscd's
+                                    // choice (0.05 x the smallest radius)
             acceleration    nesterov; // optional: nesterov (NLGS with
                                     // Nesterov extrapolation and restart)
                                     // or none (plain NLGS); default:
