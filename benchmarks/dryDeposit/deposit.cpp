@@ -30,6 +30,8 @@
 //       SolverSettings::nesterovBlockContacts (default: the library's; 0: one block).
 //   deposit ... --quiet-revisit K
 //       SolverSettings::quietBlockRevisit (default: the library's; 0: every block every sweep).
+//   deposit ... --restart-factor F
+//       SolverSettings::restartFactor (default: the library's; 1: restart on any growth, the rule until 2026-12-22).
 //   deposit ... --dormant 0|1
 //       SolverSettings::dormantContacts off|on (default: the library's automatic; 0: every contact in every sweep).
 //   deposit ... --periodic
@@ -96,6 +98,7 @@ struct Options {
   int block = -1;     // --block N: SolverSettings::nesterovBlockContacts (negative: the library's)
   double skin = 0.0;  // --skin S: StepSettings::skin (<= 0: the library's)
   int quietRevisit = -1;  // --quiet-revisit K: SolverSettings::quietBlockRevisit (negative: the library's)
+  double restartFactor = 0.0;  // --restart-factor F: SolverSettings::restartFactor (0: the library's)
   int dormant = -1;       // --dormant 0|1: SolverSettings::dormantContacts (negative: the library's)
   double refTol = 1e-10;    // --ref-tol: tolerance of the --replay reference solution
   int refMaxIter = 200000;  // --ref-max-iter: its sweep cap
@@ -299,6 +302,7 @@ nscd::StepSettings stepSettings(const Options& o) {
   if (o.block >= 0) settings.solver.nesterovBlockContacts = o.block;
   if (o.skin > 0.0) settings.skin = o.skin;
   if (o.quietRevisit >= 0) settings.solver.quietBlockRevisit = o.quietRevisit;
+  settings.solver.restartFactor = o.restartFactor;
   if (o.dormant >= 0) settings.solver.dormantContacts = dormancy(o.dormant);
   return settings;
 }
@@ -388,6 +392,7 @@ template<int Dim> int replay(const Options& o) {
       s.acceleration = acceleration(names[m]);
       if (o.block >= 0) s.nesterovBlockContacts = o.block;
       if (o.quietRevisit >= 0) s.quietBlockRevisit = o.quietRevisit;
+      s.restartFactor = o.restartFactor;
       if (o.dormant >= 0) s.dormantContacts = dormancy(o.dormant);
       const double c0 = cpuSeconds();
       reports[m] = nscd::solveNlgs(p, s);
@@ -643,6 +648,7 @@ Options parse(int argc, char** argv) {
     else if (a == "--block") o.block = std::stoi(next());
     else if (a == "--skin") o.skin = std::stod(next());
     else if (a == "--quiet-revisit") o.quietRevisit = std::stoi(next());
+    else if (a == "--restart-factor") o.restartFactor = std::stod(next());
     else if (a == "--dormant") {
       o.dormant = std::stoi(next());
       if (o.dormant != 0 && o.dormant != 1) throw std::runtime_error("--dormant takes 0 (off) or 1 (on)");

@@ -45,6 +45,10 @@ Description
             // StepSettings in libnscd's headers say what each does)
             nesterovBlockContacts 2048; // >= 0; 0: one block; absent:
                                     // 2048 in 2D, one block in 3D
+            restartFactor   2;      // >= 1: Nesterov restarts when a block's
+                                    // change exceeds it x its smallest since
+                                    // the last restart; absent: 2 in 2D,
+                                    // 1.4 in 3D
             quietBlockRevisit 4;    // >= 0; 0: every block every sweep
             dormantContacts automatic; // automatic | on | off
             sweepOrder      forward; // forward | backward | symmetric

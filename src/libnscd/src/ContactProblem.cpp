@@ -168,6 +168,8 @@ void sweepContacts(ContactProblem<Dim>& p, const int nSwept, std::vector<SolverB
   const int requestedBlock =
       settings.nesterovBlockContacts < 0 ? kAutomaticBlockContacts : settings.nesterovBlockContacts;
   const int blockSize = requestedBlock > 0 ? std::min(requestedBlock, nSwept) : nSwept;
+  constexpr double kAutomaticRestartFactor = Dim == 2 ? 2.0 : 1.4;  // see SolverSettings
+  const double restartFactor = settings.restartFactor > 0.0 ? settings.restartFactor : kAutomaticRestartFactor;
   const int nBlocks = nSwept > 0 ? (nSwept + blockSize - 1) / blockSize : 0;
   auto blockEnd = [&](int blk) { return std::min(nSwept, (blk + 1) * blockSize); };
   const int tail = nBlocks;  // the block of the joined contacts, [nSwept, tailEnd)
@@ -218,7 +220,8 @@ void sweepContacts(ContactProblem<Dim>& p, const int nSwept, std::vector<SolverB
     for (int k : movedBodies) previousBodies.push_back(BodyVelocity{bodies[k].v, bodies[k].w});
   }
   struct NesterovBlock {
-    double t = 1.0, previousChange = std::numeric_limits<double>::infinity();
+    double t = 1.0;
+    double smallestChange = std::numeric_limits<double>::infinity();  // since the last restart
     double beta = 0.0;        // factor of the last extrapolation
     double changeNorm = 0.0;  // of the current sweep
   };
@@ -399,17 +402,19 @@ void sweepContacts(ContactProblem<Dim>& p, const int nSwept, std::vector<SolverB
           // are extrapolated only when it is swept, its bodies after every sweep),
           // and a fresh sequence when it is swept again.
           block.t = 1.0;
-          block.previousChange = std::numeric_limits<double>::infinity();
+          block.smallestChange = std::numeric_limits<double>::infinity();
           continue;
         }
-        if (block.changeNorm > block.previousChange) {
+        // SolverSettings::restartFactor (changeNorm is a square)
+        if (block.changeNorm > restartFactor * restartFactor * block.smallestChange) {
           block.t = 1.0;  // restart
+          block.smallestChange = block.changeNorm;
         } else {
           const double tNext = 0.5 * (1.0 + std::sqrt(1.0 + 4.0 * block.t * block.t));
           block.beta = (block.t - 1.0) / tNext;
           block.t = tNext;
+          block.smallestChange = std::min(block.smallestChange, block.changeNorm);
         }
-        block.previousChange = block.changeNorm;
       }
       extrapolateImpulses = true;  // with these factors, in the next sweep
       for (int blk = 0; blk <= nBlocks; ++blk) {

@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <limits>
 #include <string>
 
 namespace {
@@ -306,6 +307,35 @@ template<int Dim> void checkQuietBlocks() {
   }
 }
 
+// SolverSettings::restartFactor: with the default restart test the pile converges
+// to the contact law in less than half the sweeps that Nesterov without restarts
+// takes (2D 2030 sweeps to 1e-12, 3D 1086; by default 397 and 290), and a factor of 1 (restart on any growth
+// of the change, the rule before 2026-12-22; 347 and 231 sweeps) also solves it.
+// (The default pays off on the deposits' problems at tolerance 1e-4, see
+// SolverSettings, not on this one to 1e-12.)
+template<int Dim> void checkRestart() {
+  const nscd::ContactProblem<Dim> problem = pileProblem<Dim>();
+  auto solveWith = [&](double factor, const char* name) {
+    nscd::ContactProblem<Dim> p = problem;
+    nscd::SolverSettings settings;
+    settings.tolerance = 1e-12;
+    settings.maxIterations = 200000;
+    settings.acceleration = Acceleration::nesterov;
+    settings.restartFactor = factor;
+    const nscd::SolveReport report = nscd::solveNlgs(p, settings);
+    EXPECT_TRUE(report.converged) << name;
+    checkContactLaw<Dim>(p, name);
+    std::printf("pile %dD, restart %s: %d sweeps\n", Dim, name, report.iterations);
+    return report.iterations;
+  };
+  const int byDefault = solveWith(0.0, "by default");
+  const int never = solveWith(std::numeric_limits<double>::infinity(), "never");
+  solveWith(1.0, "on any growth");
+  EXPECT_LT(2 * byDefault, never);
+}
+
+TEST(Acceleration, RestartPile2D) { checkRestart<2>(); }
+TEST(Acceleration, RestartPile3D) { checkRestart<3>(); }
 TEST(Acceleration, QuietBlocksSolvePile2D) { checkQuietBlocks<2>(); }
 TEST(Acceleration, QuietBlocksSolvePile3D) { checkQuietBlocks<3>(); }
 TEST(Acceleration, BlockedNesterovSolvesPile2D) { checkBlockedNesterov<2>(); }

@@ -36,8 +36,8 @@ struct SolverSettings {
   // Acceleration of the sweeps. nesterov: after each sweep (P_k -> P_k+1) the
   // next sweep starts from Y = P_k+1 + beta_k (P_k+1 - P_k), beta_k the Nesterov
   // sequence (t_k+1 = (1 + sqrt(1 + 4 t_k^2)) / 2, beta_k = (t_k - 1) / t_k+1),
-  // restarted (beta = 0, t = 1) whenever the sweep's change grows (O'Donoghue &
-  // Candes 2015). The body velocities are affine in the impulses, so they are
+  // restarted (beta = 0, t = 1) when the sweep's change grows too much (restartFactor
+  // below; adaptive restart, O'Donoghue & Candes 2015). The body velocities are affine in the impulses, so they are
   // extrapolated alike and stay consistent. Each sweep is a plain NLGS sweep, its
   // local solves exact Coulomb (Y may leave the cone, the sweep's output never
   // does), and the residual is the same measure taken on that sweep, so both
@@ -47,6 +47,19 @@ struct SolverSettings {
   // problems that converge in a few sweeps.
   enum class Acceleration { none, nesterov };
   Acceleration acceleration = Acceleration::nesterov;
+  // Nesterov's restart test: a sequence (of a block, below) restarts when its sweep's
+  // change (the square root of the residual's numerator, on the block) exceeds
+  // restartFactor x the smallest change since its last restart. 1 restarts on any
+  // growth; infinity never restarts. Why more than 1: every contact that opens or
+  // closes kicks the change up for a sweep or two, and restarting on each kick threw
+  // the momentum away (the rule until 2026-12-22); comparing with the smallest change
+  // rather than the previous one still restarts a sequence that drifts upwards over
+  // many sweeps by less than the factor each (a factor on the previous change did not
+  // converge on some deposit problems). <= 0 (default): 2 in 2D, 1.4 in 3D. Measured
+  // on the deposit windows (benchmarks/dryDeposit/README.md), local solves per step
+  // against a factor of 1: 2D -43 % (N = 1e3) and -50 % (1e5), 3D -30 % (1e3), -52 %
+  // (1e4), -19 % (1e5); 3D did best at 1.4, 2D at 1.7-2.
+  double restartFactor = 0.0;
   // Order in which a sweep visits the contacts (stored in the grains' spatial
   // order). A Gauss-Seidel sweep carries information along its own direction in
   // one sweep but against it only one neighbour per sweep; symmetric alternates
