@@ -57,8 +57,8 @@ struct SolverSettings {
   // many sweeps by less than the factor each (a factor on the previous change did not
   // converge on some deposit problems). <= 0 (default): 2 in 2D, 1.4 in 3D. Measured
   // on the deposit windows (benchmarks/dryDeposit/README.md), local solves per step
-  // against a factor of 1: 2D -43 % (N = 1e3) and -50 % (1e5), 3D -30 % (1e3), -52 %
-  // (1e4), -19 % (1e5); 3D did best at 1.4, 2D at 1.7-2.
+  // against a factor of 1: 2D -29 to -45 % (N = 1e3, 5 seeds) and -50 % (1e5), 3D -26
+  // to -35 % (1e3), -52 % (1e4), -20 to -24 % (1e5); 3D did best at 1.4, 2D at 1.7-2.
   double restartFactor = 0.0;
   // Order in which a sweep visits the contacts (stored in the grains' spatial
   // order). A Gauss-Seidel sweep carries information along its own direction in
