@@ -363,7 +363,7 @@ void Foam::GrainCloud<Dim>::readSettings()
     readNumber
     (
         "restartFactor",
-        "a factor >= 1 (Nesterov's restart test; absent: 2 in 2D, 1.4 in 3D)",
+        "a factor >= 1 (Nesterov's restart test; absent: 2 in 2D, 1 in 3D)",
         settings.solver.restartFactor,
         [](const scalar value) { return value >= 1 && std::isfinite(value); }
     );
