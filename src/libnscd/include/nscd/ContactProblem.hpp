@@ -38,8 +38,8 @@ struct SolverSettings {
   // sequence (t_k+1 = (1 + sqrt(1 + 4 t_k^2)) / 2, beta_k = (t_k - 1) / t_k+1),
   // restarted (beta = 0, t = 1) when the sweep's change grows too much (restartFactor
   // below; adaptive restart, O'Donoghue & Candes 2015). The body velocities are
-  // affine in the impulses, so they are extrapolated alike and stay consistent. Each sweep is a plain NLGS sweep, its
-  // local solves exact Coulomb (Y may leave the cone, the sweep's output never
+  // affine in the impulses, so they are extrapolated alike and stay consistent.
+  // Each sweep is a plain NLGS sweep, its local solves exact Coulomb (Y may leave the cone, the sweep's output never
   // does), and the residual is the same measure taken on that sweep, so both
   // methods stop at the same criterion. Costs two extra vectors (impulses,
   // body velocities) and ~20 % per sweep. The default: it halves the sweeps of
