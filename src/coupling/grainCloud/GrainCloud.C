@@ -31,6 +31,9 @@ struct Foam::GrainCloud<Dim>::Engine
     nscd::System<Dim> system;
     typename nscd::System<Dim>::State saved;
     bool haveSaved = false;
+    // Whether evolve ran since the last storeState: its later calls are the
+    // step's further outer correctors, over which held accumulates
+    bool evolvedSinceStore = false;
 
     // The fluid forces of the current step, per grain id (mesh units)
     List<vector> force;
@@ -363,7 +366,7 @@ void Foam::GrainCloud<Dim>::readSettings()
     readNumber
     (
         "restartFactor",
-        "a factor >= 1 (Nesterov's restart test; absent: 2 in 2D, 1 in 3D)",
+        "a factor >= 1 (Nesterov's restart test; absent: 2 in 2D, 1.4 in 3D)",
         settings.solver.restartFactor,
         [](const scalar value) { return value >= 1 && std::isfinite(value); }
     );
@@ -1063,6 +1066,7 @@ void Foam::GrainCloud<Dim>::storeState()
 {
     engine_->saved = engine_->system.saveState();
     engine_->haveSaved = true;
+    engine_->evolvedSinceStore = false;
 }
 
 
@@ -1102,7 +1106,13 @@ void Foam::GrainCloud<Dim>::evolve(const scalar deltaT)
     report_ = grainStepReport();
     report_.subSteps = nSub;
     dragVelocities_ = Zero;
-    held_ = false;
+    // held accumulates over the outer correctors of a step (grainCloud.H);
+    // without a stored state every evolve is a step of its own
+    if (!engine_->haveSaved || !engine_->evolvedSinceStore)
+    {
+        held_ = false;
+    }
+    engine_->evolvedSinceStore = true;
     for (label sub = 0; sub < nSub; ++sub)
     {
         nscd::StepReport r;

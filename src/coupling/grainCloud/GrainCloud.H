@@ -48,7 +48,7 @@ Description
             restartFactor   2;      // >= 1: Nesterov restarts when a block's
                                     // change exceeds it x its smallest since
                                     // the last restart; absent: 2 in 2D,
-                                    // 1 in 3D
+                                    // 1.4 in 3D
             quietBlockRevisit 4;    // >= 0; 0: every block every sweep
             dormantContacts automatic; // automatic | on | off
             sweepOrder      forward; // forward | backward | symmetric

@@ -105,10 +105,18 @@ protected:
         //  until fluid forces have been set (a dry run does not compute it)
         List<vector> dragVelocities_;
 
-        //- Of the last evolve: whether pressed contacts linked the grain to
-        //  a wall in any sub-step (libnscd System::heldGrains: pressed means a
-        //  normal impulse above the contact solver's tolerance times the
-        //  largest); false until fluid forces have been set, like the above
+        //- Of the evolves since the last storeState (a step's outer
+        //  correctors): whether pressed contacts linked the grain to a wall
+        //  in any sub-step of any of them (libnscd System::heldGrains:
+        //  pressed means a normal impulse above the contact solver's
+        //  tolerance times the largest); false until fluid forces have been
+        //  set, like the above. Why over the correctors: held switches the
+        //  fluid's drag coefficient of the grain (by beta dt/m, 144 in
+        //  tests/coupling/packedBed) and its relaxation, and a bed about to
+        //  fluidise flipped whole layers from one corrector to the next
+        //  (96, 0, 64, 96, ... of 96 grains held), a discontinuous outer
+        //  loop that did not converge. Held sets only the linearisation,
+        //  not the outer loop's fixed point (grainsSolidPhase.H)
         boolList held_;
 
         //- Of the last evolve: the fluid force on each grain, the explicit

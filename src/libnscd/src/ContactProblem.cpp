@@ -168,7 +168,7 @@ void sweepContacts(ContactProblem<Dim>& p, const int nSwept, std::vector<SolverB
   const int requestedBlock =
       settings.nesterovBlockContacts < 0 ? kAutomaticBlockContacts : settings.nesterovBlockContacts;
   const int blockSize = requestedBlock > 0 ? std::min(requestedBlock, nSwept) : nSwept;
-  constexpr double kAutomaticRestartFactor = Dim == 2 ? 2.0 : 1.0;  // see SolverSettings
+  constexpr double kAutomaticRestartFactor = Dim == 2 ? 2.0 : 1.4;  // see SolverSettings
   const double restartFactor = settings.restartFactor > 0.0 ? settings.restartFactor : kAutomaticRestartFactor;
   const int nBlocks = nSwept > 0 ? (nSwept + blockSize - 1) / blockSize : 0;
   auto blockEnd = [&](int blk) { return std::min(nSwept, (blk + 1) * blockSize); };

@@ -309,10 +309,10 @@ template<int Dim> void checkQuietBlocks() {
 
 // SolverSettings::restartFactor: with the default restart test the pile converges
 // to the contact law in less than half the sweeps that Nesterov without restarts
-// takes (2D 2030 sweeps to 1e-12, 3D 1086; by default, 2 in 2D and 1 in 3D, 397 and
-// 231), and the other dimension's default solves it too (2D at 1, the rule before
-// 2026-12-22: 347 sweeps). (The 2D default pays off on the deposits' problems at
-// tolerance 1e-4, see SolverSettings, not on this one to 1e-12.)
+// takes (2D 2030 sweeps to 1e-12, 3D 1086; by default, 2 in 2D and 1.4 in 3D, 397
+// and 290), and a factor of 1, the rule before 2026-12-22, solves it too (347 and
+// 231 sweeps). (The defaults pay off on the deposits' problems at tolerance 1e-4, see
+// SolverSettings, not on this one to 1e-12.)
 template<int Dim> void checkRestart() {
   const nscd::ContactProblem<Dim> problem = pileProblem<Dim>();
   auto solveWith = [&](double factor, const char* name) {
@@ -330,7 +330,7 @@ template<int Dim> void checkRestart() {
   };
   const int byDefault = solveWith(0.0, "by default");
   const int never = solveWith(std::numeric_limits<double>::infinity(), "never");
-  solveWith(Dim == 2 ? 1.0 : 2.0, "at the other dimension's default");
+  solveWith(1.0, "at 1, the rule before 2026-12-22");
   EXPECT_LT(2 * byDefault, never);
 }
 

@@ -76,7 +76,8 @@ Description
     fluid gives, w Aitken's factor from the last two updates (1 in the
     second corrector; bounded to [0.1, 2]). A held grain (cloud.held(),
     pressed contacts to a wall counted only above the contact solver's
-    precision, GrainCloud.C) is not relaxed: it passes no change on to the
+    precision, GrainCloud.C; once held in a step, held in its later
+    correctors, grainCloud.H) is not relaxed: it passes no change on to the
     fluid. The first corrector gives the fluid's force unrelaxed, nothing is
     carried over between steps: at the outer loop's fixed point the force is
     exactly the fluid's, one outer corrector is the staggered scheme, and a

@@ -55,13 +55,11 @@ struct SolverSettings {
   // the momentum away (the rule until 2026-12-22); comparing with the smallest change
   // rather than the previous one still restarts a sequence that drifts upwards over
   // many sweeps by less than the factor each (a factor on the previous change did not
-  // converge on some deposit problems). <= 0 (default): 2 in 2D, 1 in 3D. Measured on
-  // the deposit windows (benchmarks/dryDeposit/README.md), local solves per step
-  // against a factor of 1: 2D -29 to -45 % (N = 1e3, 5 seeds) and -50 % (1e5). 3D
-  // gained as much at 1.4 (-26 to -35 % at N = 1e3, -52 % at 1e4, -20 % at 1e5), but
-  // the fluidised bed of tests/coupling/packedBed (96 spheres, tolerance 1e-9) then
-  // hovered at a residual of 1e-8 up to the sweep cap in 224 of its 300 steps (and
-  // still did with a factor of 1 from the 500th sweep on), so 3D keeps 1.
+  // converge on some deposit problems). <= 0 (default): 2 in 2D, 1.4 in 3D. Measured
+  // on the deposit windows (benchmarks/dryDeposit/README.md), local solves per step
+  // against a factor of 1: 2D -29 to -45 % (N = 1e3, 5 seeds) and -50 % (1e5); 3D at
+  // 1.4 -26 to -35 % (N = 1e3), -52 % (1e4), -20 % (1e5). In 3D, 1.4 did better than 2
+  // on the replays of N = 1e4 and 1e5 (README).
   double restartFactor = 0.0;
   // Order in which a sweep visits the contacts (stored in the grains' spatial
   // order). A Gauss-Seidel sweep carries information along its own direction in
