@@ -61,7 +61,9 @@ for dim in (3, 2):
             f(r["bytes_per_grain"], "%.0f"),
             f(r["phi"], "%.3f") if r["at_rest"] else f(r["phi"], "(%.3f, not settled)"),
             f(r.get("load_start"), "%.2f"), f(r.get("load_end"), "%.2f")))
-    print("\nCommon window: the first %g s of physical time of every run (the N = 1e5 run stops there):\n" % window)
+    large = float(E["DEPOSIT_TMAXL"])
+    print("\nCommon window: the first %g s of physical time of every run%s:\n"
+          % (window, " (the N = 1e5 run stops there)" if large <= window else ""))
     print("| N | steps | wall us/grain-step | CPU us/grain-step | NLGS sweeps/step | detection share |")
     print("|---|---|---|---|---|---|")
     base = None

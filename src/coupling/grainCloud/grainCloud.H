@@ -111,7 +111,7 @@ protected:
         //  pressed means a normal impulse above the contact solver's
         //  tolerance times the largest); false until fluid forces have been
         //  set, like the above. Why over the correctors: held switches the
-        //  fluid's drag coefficient of the grain (by beta dt/m, 144 in
+        //  fluid's drag coefficient of the grain (by 1 + beta dt/m, 145 in
         //  tests/coupling/packedBed) and its relaxation, and a bed about to
         //  fluidise flipped whole layers from one corrector to the next
         //  (96, 0, 64, 96, ... of 96 grains held), a discontinuous outer
