@@ -31,9 +31,6 @@ struct Foam::GrainCloud<Dim>::Engine
     nscd::System<Dim> system;
     typename nscd::System<Dim>::State saved;
     bool haveSaved = false;
-    // Whether evolve ran since the last storeState: its later calls are the
-    // step's further outer correctors, over which held accumulates
-    bool evolvedSinceStore = false;
 
     // The fluid forces of the current step, per grain id (mesh units)
     List<vector> force;
@@ -1066,7 +1063,8 @@ void Foam::GrainCloud<Dim>::storeState()
 {
     engine_->saved = engine_->system.saveState();
     engine_->haveSaved = true;
-    engine_->evolvedSinceStore = false;
+    // a new step: held accumulates over its outer correctors (grainCloud.H)
+    held_ = false;
 }
 
 
@@ -1106,13 +1104,11 @@ void Foam::GrainCloud<Dim>::evolve(const scalar deltaT)
     report_ = grainStepReport();
     report_.subSteps = nSub;
     dragVelocities_ = Zero;
-    // held accumulates over the outer correctors of a step (grainCloud.H);
-    // without a stored state every evolve is a step of its own
-    if (!engine_->haveSaved || !engine_->evolvedSinceStore)
+    // without a stored state every evolve is a step of its own (storeState)
+    if (!engine_->haveSaved)
     {
         held_ = false;
     }
-    engine_->evolvedSinceStore = true;
     for (label sub = 0; sub < nSub; ++sub)
     {
         nscd::StepReport r;

@@ -39,12 +39,12 @@ struct SolverSettings {
   // restarted (beta = 0, t = 1) when the sweep's change grows too much (restartFactor
   // below; adaptive restart, O'Donoghue & Candes 2015). The body velocities are
   // affine in the impulses, so they are extrapolated alike and stay consistent.
-  // Each sweep is a plain NLGS sweep, its local solves exact Coulomb (Y may leave the cone, the sweep's output never
-  // does), and the residual is the same measure taken on that sweep, so both
-  // methods stop at the same criterion. Costs two extra vectors (impulses,
-  // body velocities) and ~20 % per sweep. The default: it halves the sweeps of
-  // the dry deposits (benchmarks/dryDeposit/solver.md) and costs 10-20 % on
-  // problems that converge in a few sweeps.
+  // Each sweep is a plain NLGS sweep, its local solves exact Coulomb (Y may leave
+  // the cone, the sweep's output never does), and the residual is the same measure
+  // taken on that sweep, so both methods stop at the same criterion. Costs two
+  // extra vectors (impulses, body velocities) and ~20 % per sweep. The default: it
+  // halves the sweeps of the dry deposits (benchmarks/dryDeposit/solver.md) and
+  // costs 10-20 % on problems that converge in a few sweeps.
   enum class Acceleration { none, nesterov };
   Acceleration acceleration = Acceleration::nesterov;
   // Nesterov's restart test: a sequence (of a block, below) restarts when its sweep's
