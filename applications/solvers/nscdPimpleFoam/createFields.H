@@ -37,6 +37,10 @@ volVectorField U
 autoPtr<solidPhase> solid(solidPhase::New(mesh));
 const volScalarField& alpha = solid->alpha();
 
+// The PIMPLE loop, which also iterates the coupling to the solid phase
+// (PIMPLE/grainCoupling)
+nscdPimpleControl pimple(mesh, solid());
+
 surfaceScalarField alphaf("alphaf", fvc::interpolate(alpha));
 
 // Fluid volume flux alpha U through the faces

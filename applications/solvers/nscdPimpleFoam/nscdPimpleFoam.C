@@ -28,7 +28,7 @@ Description
 #include "fvCFD.H"
 #include "singlePhaseTransportModel.H"
 #include "PhaseIncompressibleTurbulenceModel.H"
-#include "pimpleControl.H"
+#include "nscdPimpleControl.H"
 #include "fvOptions.H"
 #include "solidPhase.H"
 #include "wallFvPatch.H"
@@ -50,7 +50,6 @@ int main(int argc, char *argv[])
     #include "setRootCaseLists.H"
     #include "createTime.H"
     #include "createMesh.H"
-    #include "createControl.H"
     #include "createTimeControls.H"
     #include "createFields.H"
     #include "initContinuityErrs.H"
@@ -82,6 +81,7 @@ int main(int argc, char *argv[])
                 {
                     solid->correct(U, p);
                     alphaf = fvc::interpolate(alpha);
+                    pimple.checkCoupling();
                 }
 
                 #include "UEqn.H"

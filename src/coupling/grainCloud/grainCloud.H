@@ -125,6 +125,11 @@ protected:
 
     grainStepReport report_;
 
+    //- Steps of this run whose coupled outer loop ended unconverged, and
+    //  whose contact solve (any sub-step) did not converge
+    label unconvergedOuterLoops_ = 0;
+    label unconvergedContactSolves_ = 0;
+
 public:
 
     TypeName("grainCloud");
@@ -166,6 +171,19 @@ public:
         virtual grainCloudStatistics statistics() const = 0;
 
         const grainStepReport& report() const { return report_; }
+
+        label unconvergedOuterLoops() const { return unconvergedOuterLoops_; }
+        label unconvergedContactSolves() const
+        {
+            return unconvergedContactSolves_;
+        }
+
+        //- Count a step's outcome (grainsSolidPhase, once a step)
+        void countStep(const bool outerLoopConverged)
+        {
+            unconvergedOuterLoops_ += !outerLoopConverged;
+            unconvergedContactSolves_ += !report_.converged;
+        }
 
 
     // Coupled step

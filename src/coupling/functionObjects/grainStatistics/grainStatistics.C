@@ -43,7 +43,8 @@ void Foam::functionObjects::grainStatistics::writeFileHeader(Ostream& os)
             "count", "solidVolume", "mass",
             "centroid_x", "centroid_y", "centroid_z",
             "meanVelocity_x", "meanVelocity_y", "meanVelocity_z",
-            "kineticEnergy"
+            "kineticEnergy", "unconvergedOuterLoops",
+            "unconvergedContactSolves"
         }
     )
     {
@@ -116,13 +117,17 @@ bool Foam::functionObjects::grainStatistics::write()
         {
             os  << tab << s.meanVelocity[d];
         }
-        os  << tab << s.kineticEnergy << endl;
+        os  << tab << s.kineticEnergy
+            << tab << cloud().unconvergedOuterLoops()
+            << tab << cloud().unconvergedContactSolves() << endl;
     }
 
     Log << type() << ' ' << name() << ": " << s.count << " grains, solid "
         << "volume " << s.solidVolume << ", mass " << s.mass
         << ", centroid " << s.centroid << ", mean velocity "
-        << s.meanVelocity << ", kinetic energy " << s.kineticEnergy << endl;
+        << s.meanVelocity << ", kinetic energy " << s.kineticEnergy
+        << ", unconverged steps: outer loop " << cloud().unconvergedOuterLoops()
+        << ", contact solve " << cloud().unconvergedContactSolves() << endl;
 
     return true;
 }

@@ -74,6 +74,7 @@ Foam::solidPhases::grains::grains
     aitken_(1),
     outerCorrector_(0),
     outerChange_(-1),
+    outerConverged_(-1),
     stepStart_(clock::now()),
     timeGrains_(0),
     timeDetection_(0),
@@ -336,6 +337,7 @@ void Foam::solidPhases::grains::storeState()
     cloud_->storeState();
     outerCorrector_ = 0;
     outerChange_ = -1;
+    outerConverged_ = -1;
     timeGrains_ = 0;
     timeDetection_ = 0;
     timeContact_ = 0;
@@ -487,7 +489,8 @@ void Foam::solidPhases::grains::endStep()
         Info<< ", drag imbalance " << dragImbalance_;
         if (outerChange_ >= 0)
         {
-            Info<< ", outer change " << outerChange_;
+            Info<< ", outer change " << outerChange_
+                << (outerConverged_ == 0 ? " NOT CONVERGED" : "");
         }
     }
     Info
@@ -495,6 +498,8 @@ void Foam::solidPhases::grains::endStep()
  << " s, detection " << timeDetection_
         << " s, contact " << timeContact_
         << " s, coupling " << timeCoupling_ << " s" << endl;
+
+    cloud_->countStep(outerConverged_ != 0);
 
     if (mesh_.time().writeTime())
     {

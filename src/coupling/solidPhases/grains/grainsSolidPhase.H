@@ -83,7 +83,9 @@ Description
     exactly the fluid's, one outer corrector is the staggered scheme, and a
     restart is exact. The log's `outer change` shows the convergence; a
     dense bed that fluidises needs more outer correctors (tests/coupling/
-    packedBed: 10).
+    packedBed: 10). With PIMPLE/grainCoupling in system/fvSolution the outer
+    correctors stop at a tolerance on it, and a step that does not reach it
+    is logged, counted and, past a limit, fatal (nscdPimpleControl.H).
 
     Every step the solid volume on the mesh is compared with the sum of grain
     volumes, and clipping of alpha at alphaMin is counted (cells, smallest raw
@@ -181,6 +183,10 @@ private:
         //  the last two outer correctors (-1 with one corrector)
         scalar outerChange_;
 
+        //- Whether the step's outer loop converged: 1, 0, or -1 when it was
+        //  not judged (no PIMPLE/grainCoupling, or one outer corrector)
+        label outerConverged_;
+
     // Wall-clock seconds of the current step
 
         clock::time_point stepStart_;
@@ -214,6 +220,15 @@ public:
     virtual bool active() const { return true; }
 
     virtual bool solveFluid() const { return !dry_; }
+
+    virtual bool dependsOnFlow() const { return !dry_; }
+
+    virtual scalar outerChange() const { return dry_ ? -1 : outerChange_; }
+
+    virtual void setOuterLoopConverged(const bool converged)
+    {
+        outerConverged_ = converged;
+    }
 
     virtual const volVectorField& UsDrag() const { return UsDrag_; }
 

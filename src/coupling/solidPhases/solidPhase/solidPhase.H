@@ -114,6 +114,22 @@ public:
         //- False in a dry granular run: the solver then solves no fluid
         virtual bool solveFluid() const { return true; }
 
+        //- True when alpha, Us or Kd depend on the flow, so that the outer
+        //  loop iterates them with it (grains in a fluid)
+        virtual bool dependsOnFlow() const { return false; }
+
+        //- The outer loop's residual of the coupling in the current step:
+        //  the relative change, between the last two outer correctors, of
+        //  what the solid phase takes from the fluid; negative while it is
+        //  not known (the first corrector) or when the solid phase does not
+        //  depend on the flow
+        virtual scalar outerChange() const { return -1; }
+
+        //- Told by the outer loop control (nscdPimpleControl) at the end of
+        //  each step's outer loop whether the coupling converged, for the
+        //  log and the counts
+        virtual void setOuterLoopConverged(const bool) {}
+
         //- Solid volume flux (1 - alpha) Us through the faces [m^3/s]
         virtual tmp<surfaceScalarField> phiSolid() const;
 

@@ -1,0 +1,160 @@
+/*---------------------------------------------------------------------------*\
+    nscdFoam: OpenFOAM + Non-Smooth Contact Dynamics for immersed granular flows
+    SPDX-License-Identifier: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "nscdPimpleControl.H"
+
+void Foam::nscdPimpleControl::readCoupling()
+{
+    const dictionary& pimpleDict = dict();
+    const dictionary* couplingDict = pimpleDict.findDict("grainCoupling");
+
+    iterated_ = couplingDict != nullptr;
+    tolerance_ = 1e-3;
+    maxUnconvergedSteps_ = 0;
+    if (couplingDict)
+    {
+        for (const entry& e : *couplingDict)
+        {
+            if (e.keyword() != "tolerance" && e.keyword() != "maxUnconvergedSteps")
+            {
+                FatalIOErrorInFunction(*couplingDict)
+                    << "Unknown entry '" << e.keyword() << "' in "
+                    << couplingDict->name() << "; valid entries: tolerance,"
+                    << " maxUnconvergedSteps" << exit(FatalIOError);
+            }
+        }
+        couplingDict->readIfPresent("tolerance", tolerance_);
+        couplingDict->readIfPresent("maxUnconvergedSteps", maxUnconvergedSteps_);
+        if (!(tolerance_ > 0 && tolerance_ < 1))
+        {
+            FatalIOErrorInFunction(*couplingDict)
+                << "Entry 'tolerance' of " << couplingDict->name()
+                << " must lie in (0, 1), found " << tolerance_
+                << exit(FatalIOError);
+        }
+        if (maxUnconvergedSteps_ < 0)
+        {
+            FatalIOErrorInFunction(*couplingDict)
+                << "Entry 'maxUnconvergedSteps' of " << couplingDict->name()
+                << " must be >= 0, found " << maxUnconvergedSteps_
+                << exit(FatalIOError);
+        }
+    }
+}
+
+
+Foam::nscdPimpleControl::nscdPimpleControl(fvMesh& mesh, solidPhase& solid)
+:
+    pimpleControl(mesh),
+    solid_(solid),
+    coupled_(solid.dependsOnFlow()),
+    iterated_(false),
+    tolerance_(1e-3),
+    maxUnconvergedSteps_(0),
+    unconvergedSteps_(0),
+    couplingConverged_(false)
+{
+    readCoupling();
+    if (coupled_ && iterated_ && nCorrPIMPLE_ < 2)
+    {
+        WarningInFunction
+            << "PIMPLE nOuterCorrectors " << nCorrPIMPLE_ << " in "
+            << dict().name() << ": the fluid-solid coupling is staggered"
+            << " and whether it converges is not measured: grainCoupling"
+            << " needs at least 2 outer correctors" << endl;
+    }
+}
+
+
+bool Foam::nscdPimpleControl::read()
+{
+    pimpleControl::read();
+    readCoupling();
+    return true;
+}
+
+
+void Foam::nscdPimpleControl::checkCoupling()
+{
+    if (!coupled_ || !iterated_ || converged_)
+    {
+        return;
+    }
+    const scalar change = solid_.outerChange();
+    if (change >= 0)
+    {
+        Info<< algorithmName_ << ": coupling outer change " << change << endl;
+    }
+    if (change >= 0 && change <= tolerance_ && corr_ < nCorrPIMPLE_)
+    {
+        // This corrector's solves take the final settings; loop() then ends
+        // the outer loop
+        Info<< algorithmName_ << ": coupling converged, outer change "
+            << change << " <= " << tolerance_ << ", final corrector " << corr_
+            << endl;
+        converged_ = true;
+        couplingConverged_ = true;
+        mesh_.data::add("finalIteration", true);
+    }
+}
+
+
+bool Foam::nscdPimpleControl::criteriaSatisfied()
+{
+    if (!pimpleControl::criteriaSatisfied())
+    {
+        return false;
+    }
+    const scalar change = solid_.outerChange();
+    return !coupled_ || !iterated_ || (change >= 0 && change <= tolerance_);
+}
+
+
+bool Foam::nscdPimpleControl::loop()
+{
+    const bool more = pimpleControl::loop();
+    if (more || !coupled_ || !iterated_)
+    {
+        return more;
+    }
+
+    // The step's outer loop has ended: judge the coupling
+    const scalar change = solid_.outerChange();
+    const bool converged =
+        couplingConverged_ || (change >= 0 && change <= tolerance_);
+    couplingConverged_ = false;
+
+    if (nCorrPIMPLE_ < 2)
+    {
+        return false;
+    }
+    solid_.setOuterLoopConverged(converged);
+    if (!converged)
+    {
+        ++unconvergedSteps_;
+        Info<< algorithmName_ << ": coupling NOT CONVERGED in "
+            << nCorrPIMPLE_ << " outer correctors, outer change " << change
+            << " > " << tolerance_ << " (" << unconvergedSteps_
+            << " such steps so far, limit maxUnconvergedSteps "
+            << maxUnconvergedSteps_ << ")" << endl;
+        if (unconvergedSteps_ > maxUnconvergedSteps_)
+        {
+            FatalIOErrorInFunction(dict())
+                << "The fluid-solid coupling did not converge to PIMPLE/"
+                << "grainCoupling/tolerance " << tolerance_ << " within "
+                << "nOuterCorrectors " << nCorrPIMPLE_ << " in "
+                << unconvergedSteps_ << " steps (time "
+                << mesh_.time().timeName() << ", outer change " << change
+                << "), more than maxUnconvergedSteps "
+                << maxUnconvergedSteps_ << ". Raise nOuterCorrectors, reduce"
+                << " the time step, or allow more unconverged steps"
+                << exit(FatalIOError);
+        }
+    }
+    return false;
+}
+
+
+// ************************************************************************* //
