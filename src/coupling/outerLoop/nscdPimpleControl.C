@@ -57,6 +57,14 @@ Foam::nscdPimpleControl::nscdPimpleControl(fvMesh& mesh, solidPhase& solid)
     couplingConverged_(false)
 {
     readCoupling();
+    if (iterated_ && !coupled_)
+    {
+        WarningInFunction
+            << "PIMPLE/grainCoupling in " << dict().name() << ": the solid"
+            << " phase does not depend on the flow (solidPhase none,"
+            << " prescribed, or grains in dry mode), so there is no coupling"
+            << " to iterate: the entry is not used" << endl;
+    }
     if (coupled_ && iterated_ && nCorrPIMPLE_ < 2)
     {
         WarningInFunction

@@ -26,7 +26,9 @@ Description
         }
 
     Without grainCoupling every step takes nOuterCorrectors correctors and
-    the coupling is not judged (pimpleControl's behaviour).
+    the coupling is not judged (pimpleControl's behaviour). With a solid
+    phase that does not depend on the flow there is nothing to iterate: a
+    warning says that the entry is not used.
 
     The corrector whose solid update brings the change within the tolerance
     is made the final one (final solver settings and relaxation factors);
