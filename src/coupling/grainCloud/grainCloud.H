@@ -178,10 +178,14 @@ public:
             return unconvergedContactSolves_;
         }
 
-        //- Count a step's outcome (grainsSolidPhase, once a step)
-        void countStep(const bool outerLoopConverged)
+        //- Count a step whose outer loop ended unconverged (grainsSolidPhase,
+        //  told by nscdPimpleControl)
+        void countUnconvergedOuterLoop() { ++unconvergedOuterLoops_; }
+
+        //- Count the last step's contact solve if it did not converge
+        //  (grainsSolidPhase, once a step)
+        void countContactSolve()
         {
-            unconvergedOuterLoops_ += !outerLoopConverged;
             unconvergedContactSolves_ += !report_.converged;
         }
 

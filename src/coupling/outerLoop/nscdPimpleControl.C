@@ -53,7 +53,6 @@ Foam::nscdPimpleControl::nscdPimpleControl(fvMesh& mesh, solidPhase& solid)
     iterated_(false),
     tolerance_(1e-3),
     maxUnconvergedSteps_(0),
-    unconvergedSteps_(0),
     couplingConverged_(false)
 {
     readCoupling();
@@ -141,19 +140,19 @@ bool Foam::nscdPimpleControl::loop()
     solid_.setOuterLoopConverged(converged);
     if (!converged)
     {
-        ++unconvergedSteps_;
+        const label unconvergedSteps = solid_.unconvergedOuterLoops();
         Info<< algorithmName_ << ": coupling NOT CONVERGED in "
             << nCorrPIMPLE_ << " outer correctors, outer change " << change
-            << " > " << tolerance_ << " (" << unconvergedSteps_
+            << " > " << tolerance_ << " (" << unconvergedSteps
             << " such steps so far, limit maxUnconvergedSteps "
             << maxUnconvergedSteps_ << ")" << endl;
-        if (unconvergedSteps_ > maxUnconvergedSteps_)
+        if (unconvergedSteps > maxUnconvergedSteps_)
         {
             FatalIOErrorInFunction(dict())
                 << "The fluid-solid coupling did not converge to PIMPLE/"
                 << "grainCoupling/tolerance " << tolerance_ << " within "
                 << "nOuterCorrectors " << nCorrPIMPLE_ << " in "
-                << unconvergedSteps_ << " steps (time "
+                << unconvergedSteps << " steps (time "
                 << mesh_.time().timeName() << ", outer change " << change
                 << "), more than maxUnconvergedSteps "
                 << maxUnconvergedSteps_ << ". Raise nOuterCorrectors, reduce"

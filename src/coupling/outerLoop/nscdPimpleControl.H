@@ -71,9 +71,6 @@ class nscdPimpleControl
     scalar tolerance_;
     label maxUnconvergedSteps_;
 
-    //- Steps of this run whose outer loop ended unconverged
-    label unconvergedSteps_;
-
     //- The current corrector was made the final one by the coupling
     bool couplingConverged_;
 

@@ -499,7 +499,7 @@ void Foam::solidPhases::grains::endStep()
         << " s, contact " << timeContact_
         << " s, coupling " << timeCoupling_ << " s" << endl;
 
-    cloud_->countStep(outerConverged_ != 0);
+    cloud_->countContactSolve();
 
     if (mesh_.time().writeTime())
     {

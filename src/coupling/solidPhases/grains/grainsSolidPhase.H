@@ -228,6 +228,15 @@ public:
     virtual void setOuterLoopConverged(const bool converged)
     {
         outerConverged_ = converged;
+        if (!converged)
+        {
+            cloud_->countUnconvergedOuterLoop();
+        }
+    }
+
+    virtual label unconvergedOuterLoops() const
+    {
+        return cloud_->unconvergedOuterLoops();
     }
 
     virtual const volVectorField& UsDrag() const { return UsDrag_; }

@@ -130,6 +130,9 @@ public:
         //  log and the counts
         virtual void setOuterLoopConverged(const bool) {}
 
+        //- Steps of this run whose outer loop ended unconverged
+        virtual label unconvergedOuterLoops() const { return 0; }
+
         //- Solid volume flux (1 - alpha) Us through the faces [m^3/s]
         virtual tmp<surfaceScalarField> phiSolid() const;
 
