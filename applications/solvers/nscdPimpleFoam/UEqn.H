@@ -1,10 +1,11 @@
-// Porosity-weighted momentum, drag implicit:
-//   ddt(alpha U) + div(alphaPhi U) - div(alpha nuEff grad U) + Kd U
-//       = -alpha grad(p_rgh) + Kd UsDrag
+// Porosity-weighted momentum:
+//   ddt(alpha U) + div(alphaPhi U) - div(alpha nuEff grad U)
+//       = -alpha grad(p_rgh) + Kd (UsDrag - U)
 // In p_rgh form with constant density, alpha g cancels against the
 // hydrostatic part of -alpha grad(p): fluid at rest over any alpha stays at
-// rest. The explicit drag Kd UsDrag enters through face fluxes (phiForces in
-// pEqn.H) so that it balances the pressure gradient face by face.
+// rest. The drag is applied at faces in the pressure corrector (pEqn.H,
+// faceDrag.H), which takes the drag-free part of UEqn, and in cells in the
+// momentum predictor.
 
 MRF.correctBoundaryVelocity(U);
 
@@ -25,12 +26,20 @@ if (solid->active())
     // projections conserve solid volume only approximately). SuSp: implicit
     // only where it adds to the diagonal; a grain entering a cell makes
     // ddt(alpha) jump, and as an implicit sink that could make the diagonal
-    // negative.
-    UEqn += fvm::Sp(solid->Kd(), U)
-      + fvm::SuSp(fvc::div(solid->phiSolid()) - fvc::ddt(alpha), U);
+    // negative
+    UEqn += fvm::SuSp(fvc::div(solid->phiSolid()) - fvc::ddt(alpha), U);
 }
 
 UEqn.relax();
+
+// The drag's implicit part, after the relaxation so that the pressure
+// corrector recovers the drag-free coefficient as A - Kd exactly (H does not
+// see the diagonal); in the matrix so that fvOptions (meanVelocityForce) see
+// the fluid's whole response
+if (solid->active())
+{
+    UEqn += fvm::Sp(solid->Kd(), U);
+}
 
 fvOptions.constrain(UEqn);
 
@@ -38,15 +47,14 @@ if (pimple.momentumPredictor())
 {
     if (solid->active())
     {
+        // The cell form of the drag, with the pressure gradient of the last
+        // corrector's cell momentum balance (gradPrghCells, pEqn.H): at a
+        // converged state this reproduces that corrector's velocity
         solve
         (
             UEqn
          ==
-            fvc::reconstruct
-            (
-                fvc::flux(solid->Kd()*solid->UsDrag())
-              - alphaf*fvc::snGrad(p_rgh)*mesh.magSf()
-            )
+            solid->Kd()*solid->UsDrag() - alpha*gradPrghCells
         );
     }
     else

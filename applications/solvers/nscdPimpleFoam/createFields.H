@@ -38,7 +38,6 @@ autoPtr<solidPhase> solid(solidPhase::New(mesh));
 const volScalarField& alpha = solid->alpha();
 
 // The PIMPLE loop, which also iterates the coupling to the solid phase
-// (PIMPLE/grainCoupling)
 nscdPimpleControl pimple(mesh, solid());
 
 surfaceScalarField alphaf("alphaf", fvc::interpolate(alpha));
@@ -69,6 +68,39 @@ volScalarField p
         IOobject::AUTO_WRITE
     ),
     p_rgh + gh
+);
+
+// The gradient of p_rgh the grains feel: the faces' pressure differences
+// less their drag, plus the cell's share of the face drag (pEqn.H); given to
+// the solid phase, written and read so that a restart continues exactly. At
+// the start of a run: the reconstructed face gradient (exactly zero in a
+// fluid at rest)
+volVectorField gradPrgh
+(
+    IOobject
+    (
+        "gradPrgh",
+        runTime.timeName(),
+        mesh,
+        IOobject::READ_IF_PRESENT,
+        solid->active() ? IOobject::AUTO_WRITE : IOobject::NO_WRITE
+    ),
+    fvc::reconstruct(fvc::snGrad(p_rgh)*mesh.magSf())
+);
+
+// The gradient of p_rgh of the cells' momentum balance (pEqn.H), which the
+// momentum predictor takes (UEqn.H); written and read like gradPrgh
+volVectorField gradPrghCells
+(
+    IOobject
+    (
+        "gradPrghCells",
+        runTime.timeName(),
+        mesh,
+        IOobject::READ_IF_PRESENT,
+        solid->active() ? IOobject::AUTO_WRITE : IOobject::NO_WRITE
+    ),
+    gradPrgh
 );
 
 label pRefCell = 0;

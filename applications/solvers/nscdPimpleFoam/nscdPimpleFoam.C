@@ -17,11 +17,13 @@ Description
     constant/nscdProperties; with `solidPhase none` the equations are exactly
     those of pimpleFoam.
 
-    One time step (DESIGN.md section 3): store the solid state, then in each
-    PIMPLE outer corrector update the solid phase from the current flow
+    One time step (doc/theory/coupling.md): store the solid state, then in
+    each PIMPLE outer corrector update the solid phase from the current flow
     (grains: the Moreau-Jean contact step from the stored state), solve the
-    momentum predictor and the pressure correctors. In a dry granular run
-    (`solidPhase grains` with `mode dry`) no fluid is solved.
+    momentum predictor and the pressure correctors, the drag applied at
+    faces; the outer correctors end once the coupling has converged
+    (nscdPimpleControl). In a dry granular run (`solidPhase grains` with
+    `mode dry`) no fluid is solved.
 
 \*---------------------------------------------------------------------------*/
 
@@ -31,6 +33,7 @@ Description
 #include "nscdPimpleControl.H"
 #include "fvOptions.H"
 #include "solidPhase.H"
+#include "faceDrag.H"
 #include "wallFvPatch.H"
 #include "fixedFluxPressureFvPatchScalarField.H"
 
@@ -79,7 +82,7 @@ int main(int argc, char *argv[])
             {
                 if (solid->active())
                 {
-                    solid->correct(U, p);
+                    solid->correct(U, alphaPhi, gradPrgh);
                     alphaf = fvc::interpolate(alpha);
                     pimple.checkCoupling();
                 }
@@ -102,7 +105,7 @@ int main(int argc, char *argv[])
         else
         {
             // Dry granular run: the grains alone
-            solid->correct(U, p);
+            solid->correct(U, alphaPhi, gradPrgh);
         }
 
         solid->endStep();

@@ -7,6 +7,8 @@
 #include "addToRunTimeSelectionTable.H"
 #include "fvc.H"
 #include "uniformDimensionedFields.H"
+#include "zeroGradientFvPatchFields.H"
+#include "faceDrag.H"
 
 #include <cmath>
 
@@ -63,7 +65,34 @@ Foam::solidPhases::grains::grains
     dry_(isDry(coeffs_)),
     rho_(0),
     mu_(0),
-    UsDrag_("UsDrag", Us_),
+    Uexchange_
+    (
+        IOobject
+        (
+            "Uexchange",
+            mesh.time().timeName(),
+            mesh,
+            IOobject::NO_READ,
+            dry_ ? IOobject::NO_WRITE : IOobject::AUTO_WRITE
+        ),
+        mesh,
+        dimensionedVector(dimVelocity, Zero)
+    ),
+    UsDrag_
+    (
+        IOobject
+        (
+            "UsDrag",
+            mesh.time().timeName(),
+            mesh,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE
+        ),
+        mesh,
+        dimensionedVector(dimVelocity, Zero),
+        // A boundary face carries the drag of its half cell (faceDrag.H)
+        zeroGradientFvPatchVectorField::typeName
+    ),
     alphaMin_(coeffs_.get<scalar>("alphaMin")),
     onClip_(clipActionNames.get("onClip", coeffs_)),
     clippedCells_(0),
@@ -71,7 +100,6 @@ Foam::solidPhases::grains::grains
     clippedVolume_(0),
     solidVolumeError_(0),
     dragImbalance_(0),
-    aitken_(1),
     outerCorrector_(0),
     outerChange_(-1),
     outerConverged_(-1),
@@ -253,85 +281,6 @@ void Foam::solidPhases::grains::project()
 }
 
 
-void Foam::solidPhases::grains::relaxPressureForces
-(
-    List<vector>& force,
-    const UList<scalar>& alphaGrain
-)
-{
-    // First corrector of a step: the force as the fluid gives it (nothing is
-    // carried over from the previous step, so a restart is exact and one
-    // outer corrector is the plain staggered scheme)
-    if (outerCorrector_ == 0 || givenForce_.size() != force.size())
-    {
-        givenForce_ = force;
-        lastUpdate_.clear();
-        aitken_ = 1;
-        return;
-    }
-
-    const grainCloud& cloud = cloud_();
-    const scalar dt = mesh_.time().deltaTValue();
-    const label nSub = max(cloud.report().subSteps, label(1));
-    const scalar h = dt/nSub;
-
-    // The linearised update of each grain: the residual over 1 + gain
-    List<vector> update(force.size());
-    forAll(force, i)
-    {
-        update[i] = force[i] - givenForce_[i];
-
-        // A held grain passes no change of its force on to the fluid: the
-        // loop converges for it unrelaxed
-        if (cloud.held()[i] || !(betaLast_[i] > 0))
-        {
-            continue;
-        }
-        // phi: fraction of a change of the explicit force that the grain's
-        // mean drag over the step takes up, 1 - (1/n) sum_{j=1..n} a^j with
-        // a = m/(m + beta h); the fluid passes (1 - alpha)/alpha of that
-        // drag change back as pressure gradient (mixture momentum)
-        const scalar m = cloud.masses()[i];
-        const scalar a = m/(m + betaLast_[i]*h);
-        scalar aj = 1, sum = 0;
-        for (label j = 0; j < nSub; ++j)
-        {
-            aj *= a;
-            sum += aj;
-        }
-        const scalar phi = 1 - sum/nSub;
-        const scalar alpha = max(alphaGrain[i], SMALL);
-        update[i] /= 1 + (1 - alpha)/alpha*phi;
-    }
-
-    // Aitken's factor on the linearised updates (Irons and Tuck): corrects
-    // the linearisation from the last two updates
-    if (lastUpdate_.size() == update.size())
-    {
-        scalar num = 0, den = 0;
-        forAll(update, i)
-        {
-            const vector dUpdate = update[i] - lastUpdate_[i];
-            num += lastUpdate_[i] & dUpdate;
-            den += magSqr(dUpdate);
-        }
-        reduce(num, sumOp<scalar>());
-        reduce(den, sumOp<scalar>());
-        if (den > VSMALL)
-        {
-            aitken_ = min(max(-aitken_*num/den, aitkenMin_), aitkenMax_);
-        }
-    }
-
-    forAll(force, i)
-    {
-        force[i] = givenForce_[i] + aitken_*update[i];
-    }
-    givenForce_ = force;
-    lastUpdate_.transfer(update);
-}
-
-
 void Foam::solidPhases::grains::storeState()
 {
     cloud_->storeState();
@@ -348,7 +297,8 @@ void Foam::solidPhases::grains::storeState()
 void Foam::solidPhases::grains::correct
 (
     const volVectorField& U,
-    const volScalarField&
+    const surfaceScalarField& alphaPhi,
+    const volVectorField& gradPrgh
 )
 {
     const clock::time_point start = clock::now();
@@ -357,37 +307,60 @@ void Foam::solidPhases::grains::correct
 
     if (!dry_)
     {
-        const volScalarField& p_rgh =
-            mesh_.lookupObject<volScalarField>("p_rgh");
         const vector g =
             mesh_.time().lookupObject<uniformDimensionedVectorField>("g")
            .value();
 
-        // The pressure gradient as the fluid's face fluxes see it: exactly
-        // zero in a fluid at rest
-        const volVectorField gradPrgh
-        (
-            fvc::reconstruct(fvc::snGrad(p_rgh)*mesh_.magSf())
-        );
-
         List<vector> Ugrain, gradPrghGrain;
         List<scalar> alphaGrain;
-        projection_->gather(U, Ugrain);
+        // The fluid velocity whose fluxes the faces carry, the one the face
+        // drag acts on (faceDrag.H): with it the grains' drag and the
+        // fluid's are one exchange
+        Uexchange_ = faceDrag::exchangeVelocity(alphaPhi, alpha_);
+        projection_->gather(Uexchange_, Ugrain);
         projection_->gather(gradPrgh, gradPrghGrain);
         projection_->gather(alpha_, alphaGrain);
 
         List<vector> force(nGrains);
-        betaLast_.setSize(nGrains);
         forAll(force, i)
         {
-            const scalar V = cloud.volumes()[i];
-            const scalar slip = mag(Ugrain[i] - cloud.velocities()[i]);
-            const scalar K =
-                drag_->K(alphaGrain[i], slip, 2*cloud.radii()[i], rho_, mu_);
-            betaLast_[i] = K*V;
-            force[i] = -rho_*V*(gradPrghGrain[i] + g);
+            force[i] = -rho_*cloud.volumes()[i]*(gradPrghGrain[i] + g);
         }
-        relaxPressureForces(force, alphaGrain);
+
+        // What the grains are given in this corrector: the fluid's velocity
+        // and force at them, accelerated across the step's correctors
+        // (interfaceQuasiNewton.H)
+        if (outerCorrector_ == 0)
+        {
+            outerLoop_.reset(labelList({3*nGrains, 3*nGrains}));
+        }
+        scalarField given(6*nGrains);
+        forAll(Ugrain, i)
+        {
+            for (direction d = 0; d < 3; ++d)
+            {
+                given[3*i + d] = Ugrain[i][d];
+                given[3*(nGrains + i) + d] = force[i][d];
+            }
+        }
+        given = outerLoop_.update(given);
+        forAll(Ugrain, i)
+        {
+            for (direction d = 0; d < 3; ++d)
+            {
+                Ugrain[i][d] = given[3*i + d];
+                force[i][d] = given[3*(nGrains + i) + d];
+            }
+        }
+
+        betaLast_.setSize(nGrains);
+        forAll(betaLast_, i)
+        {
+            const scalar slip = mag(Ugrain[i] - cloud.velocities()[i]);
+            betaLast_[i] =
+                drag_->K(alphaGrain[i], slip, 2*cloud.radii()[i], rho_, mu_)
+               *cloud.volumes()[i];
+        }
         cloud.setFluidForces(force, betaLast_, Ugrain);
         UgrainLast_ = Ugrain;
     }
@@ -408,13 +381,14 @@ void Foam::solidPhases::grains::correct
     if (!dry_)
     {
         // Newton's third law for the drag: the grains' drag, with the fluid
-        // velocity they were given, against the fluid's (linearised) drag
-        // with the same fluid velocity. Equal to round-off when the
-        // projection weights did not change in the step (grains at rest);
-        // otherwise the difference measures how far the staggered step is
-        // from its fixed point. Relative to the sum of the drags'
-        // magnitudes, which does not vanish when the drags cancel or are at
-        // round-off
+        // velocity they were given, against the drag the fluid's face
+        // momentum equations apply with the new Kd, UsDrag and the same
+        // fluid state (faceDrag.H). The linearisation makes the two agree
+        // where the drag coefficients are uniform over a few cells; what is
+        // left is the face-cell difference at jumps of Kd and alpha, and
+        // the change of the projection weights within the step. Relative
+        // to the sum of the drags' magnitudes, which does not vanish when
+        // the drags cancel or are at round-off
         vector onGrains(Zero);
         scalar scale = 0;
         forAll(betaLast_, i)
@@ -428,8 +402,9 @@ void Foam::solidPhases::grains::correct
         reduce(scale, sumOp<scalar>());
         const vector onFluid = gSum
         (
-            (rho_*mesh_.V())*Kd_.primitiveField()
-           *(UsDrag_.primitiveField() - U.primitiveField())
+            (rho_*mesh_.V())
+           *faceDrag::fluidDrag(alpha_, Kd_, UsDrag_, alphaPhi)()
+           .primitiveField()
         );
         dragImbalance_ = scale > VSMALL ? mag(onGrains + onFluid)/scale : 0;
 

@@ -29,12 +29,17 @@ Description
 
     At each PIMPLE outer corrector (correct):
       1. the fluid seen by each grain, gathered with the projection's weights:
-         velocity U_i, pressure gradient, alpha_i;
-      2. per grain the drag coefficient K (grainDragModel) at the slip of the
-         latest grain velocity, beta_i = K V_i, and the explicit force
-         -rho V_i grad(p) with grad(p) = grad(p_rgh) + g (the buoyancy: never
-         added separately); the face-consistent gradient of p_rgh is used, so
-         a fluid at rest gives exactly -rho V g;
+         velocity U_i (of Uexchange = reconstruct(alphaPhi)/alpha, the
+         velocity of the face fluxes the fluid's drag acts on), pressure
+         gradient, alpha_i;
+      2. per grain the explicit force -rho V_i grad(p) with grad(p) =
+         grad(p_rgh) + g (the buoyancy: never added separately), grad(p_rgh)
+         the solver's gradPrgh (the faces' pressure differences less their
+         drag, plus the cell's share of the face drag: nscdPimpleFoam
+         pEqn.H), zero in a fluid at rest, so that it gives exactly
+         -rho V g; velocity and force accelerated across the correctors
+         (Outer loop, below); the drag coefficient K (grainDragModel) at the
+         slip of the latest grain velocity, beta_i = K V_i;
       3. the grains advance from the stored state with these forces, the drag
          beta_i (U_i - u_i) implicit in the grain step;
       4. projection of the new grain state: alpha = 1 - spread(V), Us (volume
@@ -63,29 +68,21 @@ Description
       and the outer loop would diverge.
     u*_i = U_i - D_i/b_i, so that b_i (u*_i - U_i) = -D_i.
 
-    Outer loop: the pressure-gradient force. It is explicit in the grain
-    step; a free grain much faster than the step (dt beta/m >> 1) turns a
-    change of it into drag (the fraction phi = 1 - (1/n) sum_{j=1..n} a^j),
-    which the fluid passes back to the grain as pressure gradient, times
-    (1 - alpha)/alpha (mixture momentum). For alpha < 1/2 (a dense bed) the
-    plain outer loop then cycles: a bed at 3 U_mf is given the held bed's
-    pressure gradient, is lifted, the fluid's gradient collapses, the bed
-    falls back. So from the second outer corrector of a step on, the force
-    given to a free grain is relaxed: F_k = F_k-1 + w (Fp_k - F_k-1)/(1 + g),
-    g = (1 - alpha) phi/alpha the linearised loop gain, Fp_k the force the
-    fluid gives, w Aitken's factor from the last two updates (1 in the
-    second corrector; bounded to [0.1, 2]). A held grain (cloud.held(),
-    pressed contacts to a wall counted only above the contact solver's
-    precision, GrainCloud.C; once held in a step, held in its later
-    correctors, grainCloud.H) is not relaxed: it passes no change on to the
-    fluid. The first corrector gives the fluid's force unrelaxed, nothing is
-    carried over between steps: at the outer loop's fixed point the force is
-    exactly the fluid's, one outer corrector is the staggered scheme, and a
-    restart is exact. The log's `outer change` shows the convergence; a
-    dense bed that fluidises needs more outer correctors (tests/coupling/
-    packedBed: 10). With PIMPLE/grainCoupling in system/fvSolution the outer
-    correctors stop at a tolerance on it, and a step that does not reach it
-    is logged, counted and, past a limit, fatal (nscdPimpleControl.H).
+    Outer loop. The grain step takes the fluid's velocity and explicit
+    force at each grain as given, and the fluid takes the grains' drag
+    linearised as above: the outer correctors are a fixed-point iteration
+    between the two. In a dense bed whose grains follow the fluid (dt
+    beta/m >> 1) it diverges, with the gain (1 - alpha)/alpha, both through
+    the pressure-gradient force (turned into drag, handed back as pressure
+    gradient) and through continuity (a grain's velocity change moves the
+    fluid's by that factor). What the grains are given is therefore
+    accelerated by interface quasi-Newton (interfaceQuasiNewton.H) from the
+    second corrector of a step on; the first gives the fluid's values as
+    they are and nothing is carried over between steps, so at the loop's
+    fixed point the grains get exactly the fluid's values, one outer
+    corrector is the staggered scheme, and a restart is exact. The
+    correctors stop at the tolerance of PIMPLE/grainCoupling
+    (nscdPimpleControl.H) on the log's `outer change`.
 
     Every step the solid volume on the mesh is compared with the sum of grain
     volumes, and clipping of alpha at alphaMin is counted (cells, smallest raw
@@ -103,6 +100,7 @@ SourceFiles
 #include "grainCloud.H"
 #include "grainDragModel.H"
 #include "grainProjection.H"
+#include "interfaceQuasiNewton.H"
 #include "Enum.H"
 #include <chrono>
 
@@ -135,6 +133,11 @@ private:
     autoPtr<grainDragModel> drag_;
     autoPtr<grainProjection> projection_;
 
+    //- The fluid velocity the grains are given: reconstruct(alphaPhi)/alpha,
+    //  the velocity of the fluxes on which the face drag acts (faceDrag.H),
+    //  so that the grains' drag and the fluid's are one exchange; written
+    volVectorField Uexchange_;
+
     //- Drag-weighted solid velocity: the explicit drag is Kd UsDrag
     volVectorField UsDrag_;
 
@@ -162,19 +165,8 @@ private:
         //- The fluid force on each grain from the last outer corrector
         List<vector> lastFluidForce_;
 
-        //- The pressure-gradient force given to each grain in the last
-        //  outer corrector (relaxed, see Description)
-        List<vector> givenForce_;
-
-        //- The linearised update of the given forces in the last corrector
-        List<vector> lastUpdate_;
-
-        //- Aitken's factor on the updates in the current step
-        scalar aitken_;
-
-        //- Bounds of Aitken's factor
-        static constexpr scalar aitkenMin_ = 0.1;
-        static constexpr scalar aitkenMax_ = 2;
+        //- The acceleration of what the fluid gives the grains
+        interfaceQuasiNewton outerLoop_;
 
         //- Correctors of the current step so far
         label outerCorrector_;
@@ -184,7 +176,7 @@ private:
         scalar outerChange_;
 
         //- Whether the step's outer loop converged: 1, 0, or -1 when it was
-        //  not judged (no PIMPLE/grainCoupling, or one outer corrector)
+        //  not judged (one outer corrector)
         label outerConverged_;
 
     // Wall-clock seconds of the current step
@@ -198,14 +190,6 @@ private:
 
     //- alpha, Us, Kd, UsDrag from the cloud
     void project();
-
-    //- Relax the grains' pressure-gradient forces across the outer
-    //  correctors of a step (see Description)
-    void relaxPressureForces
-    (
-        List<vector>& force,
-        const UList<scalar>& alphaGrain
-    );
 
     static scalar seconds(const clock::time_point& since);
 
@@ -223,6 +207,19 @@ public:
 
     virtual bool dependsOnFlow() const { return !dry_; }
 
+    virtual const volVectorField& UsDrag() const { return UsDrag_; }
+
+    const grainCloud& cloud() const { return cloud_(); }
+
+    virtual void storeState();
+
+    virtual void correct
+    (
+        const volVectorField& U,
+        const surfaceScalarField& alphaPhi,
+        const volVectorField& gradPrgh
+    );
+
     virtual scalar outerChange() const { return dry_ ? -1 : outerChange_; }
 
     virtual void setOuterLoopConverged(const bool converged)
@@ -238,14 +235,6 @@ public:
     {
         return cloud_->unconvergedOuterLoops();
     }
-
-    virtual const volVectorField& UsDrag() const { return UsDrag_; }
-
-    const grainCloud& cloud() const { return cloud_(); }
-
-    virtual void storeState();
-
-    virtual void correct(const volVectorField& U, const volScalarField& p);
 
     virtual void endStep();
 };

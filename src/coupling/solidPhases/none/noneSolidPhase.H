@@ -37,7 +37,13 @@ public:
 
     virtual bool active() const { return false; }
 
-    virtual void correct(const volVectorField&, const volScalarField&) {}
+    virtual void correct
+    (
+        const volVectorField&,
+        const surfaceScalarField&,
+        const volVectorField&
+    )
+    {}
 };
 
 } // End namespace solidPhases

@@ -151,7 +151,8 @@ void Foam::solidPhases::prescribed::setTranslatingFields()
 void Foam::solidPhases::prescribed::correct
 (
     const volVectorField&,
-    const volScalarField&
+    const surfaceScalarField&,
+    const volVectorField&
 )
 {
     if (motion_ == motionType::translating)

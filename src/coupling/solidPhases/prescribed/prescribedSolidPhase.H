@@ -92,7 +92,12 @@ public:
 
     virtual bool active() const { return true; }
 
-    virtual void correct(const volVectorField& U, const volScalarField& p);
+    virtual void correct
+    (
+        const volVectorField& U,
+        const surfaceScalarField& alphaPhi,
+        const volVectorField& gradPrgh
+    );
 };
 
 } // End namespace solidPhases

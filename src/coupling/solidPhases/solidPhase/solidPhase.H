@@ -11,7 +11,7 @@ Description
     on the fluid mesh, run-time selected by the entry `solidPhase` of
     constant/nscdProperties.
 
-    The fluid equations (nscdPimpleFoam, DESIGN.md section 2) are
+    The fluid equations (nscdPimpleFoam, doc/theory/coupling.md) are
 
         ddt(alpha U) + div(alphaPhi U) - div(alpha nuEff grad U)
             = -alpha grad(p_rgh) + Kd (Us - U)
@@ -20,10 +20,13 @@ Description
     so Kd is the drag coefficient per unit mixture volume divided by the fluid
     density (Ksl/rho, units 1/s).
 
-    Life cycle within one time step (DESIGN.md section 3): storeState() once
-    after the time increment, then correct(U, p) at each PIMPLE outer
-    corrector, which re-computes alpha, Us and Kd for the new time level from
-    the stored state.
+    The solver applies the drag at faces (faceDrag.H).
+
+    Life cycle within one time step: storeState() once after the time
+    increment, then correct(...) at each PIMPLE outer corrector, which
+    re-computes alpha, Us and Kd for the new time level from the stored
+    state; outerChange() is the coupling's residual, which the outer loop
+    control (nscdPimpleControl) iterates down.
 
 SourceFiles
     solidPhase.C
@@ -111,12 +114,32 @@ public:
         //  differently (grains: by drag coefficient)
         virtual const volVectorField& UsDrag() const { return Us_; }
 
+        //- Solid volume flux (1 - alpha) Us through the faces [m^3/s]
+        virtual tmp<surfaceScalarField> phiSolid() const;
+
         //- False in a dry granular run: the solver then solves no fluid
         virtual bool solveFluid() const { return true; }
 
         //- True when alpha, Us or Kd depend on the flow, so that the outer
         //  loop iterates them with it (grains in a fluid)
         virtual bool dependsOnFlow() const { return false; }
+
+        //- Called once per time step, after the time increment: remember
+        //  the state at the old time level
+        virtual void storeState() {}
+
+        //- Called at each PIMPLE outer corrector: update alpha, Us, Kd to the
+        //  new time level from the fluid's latest state: the cell velocity
+        //  U, the fluid volume flux alphaPhi and gradPrgh, the gradient of
+        //  p_rgh the grains feel (the faces' pressure differences less their
+        //  drag, plus the cell's share of the face drag: nscdPimpleFoam
+        //  pEqn.H; exactly zero in a fluid at rest)
+        virtual void correct
+        (
+            const volVectorField& U,
+            const surfaceScalarField& alphaPhi,
+            const volVectorField& gradPrgh
+        ) = 0;
 
         //- The outer loop's residual of the coupling in the current step:
         //  the relative change, between the last two outer correctors, of
@@ -125,28 +148,12 @@ public:
         //  depend on the flow
         virtual scalar outerChange() const { return -1; }
 
-        //- Told by the outer loop control (nscdPimpleControl) at the end of
-        //  each step's outer loop whether the coupling converged, for the
-        //  log and the counts
+        //- Told by the outer loop control at the end of each step's outer
+        //  loop whether the coupling converged, for the log and the counts
         virtual void setOuterLoopConverged(const bool) {}
 
         //- Steps of this run whose outer loop ended unconverged
         virtual label unconvergedOuterLoops() const { return 0; }
-
-        //- Solid volume flux (1 - alpha) Us through the faces [m^3/s]
-        virtual tmp<surfaceScalarField> phiSolid() const;
-
-        //- Called once per time step, after the time increment: remember
-        //  the state at the old time level
-        virtual void storeState() {}
-
-        //- Called at each PIMPLE outer corrector: update alpha, Us, Kd to the
-        //  new time level from the fluid velocity U and pressure p
-        virtual void correct
-        (
-            const volVectorField& U,
-            const volScalarField& p
-        ) = 0;
 
         //- Called once per time step after the PIMPLE loop, before the
         //  fields are written: logs and writes what the solid phase owns
