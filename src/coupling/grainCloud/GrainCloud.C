@@ -8,6 +8,7 @@
 #include "IOField.H"
 #include "IOdictionary.H"
 #include "wallPolyPatch.H"
+#include "labelPairHashes.H"
 #include "grainPeriodicAxis.H"
 #include "emptyPolyPatch.H"
 #include "uniformDimensionedFields.H"
@@ -190,6 +191,8 @@ void Foam::GrainCloud<Dim>::readSettings()
 
     // Contact laws: every pair given explicitly (no silent friction)
     const List<dictionary> laws(dict_.lookup("contactLaws"));
+    // Each pair once: a second law for it would silently replace the first
+    labelPairHashSet pairsGiven;
     for (const dictionary& law : laws)
     {
         const wordList pair(law.get<wordList>("materials"));
@@ -210,6 +213,13 @@ void Foam::GrainCloud<Dim>::readSettings()
                     << "; valid materials: " << materialNames_
                     << exit(FatalIOError);
             }
+        }
+        const labelPair key(min(ids[0], ids[1]), max(ids[0], ids[1]));
+        if (!pairsGiven.insert(key))
+        {
+            FatalIOErrorInFunction(dict_)
+                << "Entry 'contactLaws': two laws for the material pair "
+                << pair << "; give each pair once" << exit(FatalIOError);
         }
         const scalar friction = law.get<scalar>("friction");
         const scalar restitution = law.get<scalar>("restitution");
@@ -455,6 +465,37 @@ void Foam::GrainCloud<Dim>::addWalls()
                 << (patchi < 0 ? "not a patch of the mesh" : "not of type patch")
                 << "; expected patches of type patch (inlets, outlets) of "
                 << patches.names() << exit(FatalIOError);
+        }
+    }
+
+    // patchMaterials names wall or sieve patches of the mesh only: a
+    // misspelt name would silently leave its patch with wallMaterial
+    for (const word& name : patchMaterials.toc())
+    {
+        const label patchi = patches.findPatchID(name);
+        if
+        (
+            patchi < 0
+         || !(isA<wallPolyPatch>(patches[patchi]) || sieves.found(name))
+        )
+        {
+            wordList valid;
+            for (const polyPatch& patch : patches)
+            {
+                if (isA<wallPolyPatch>(patch) || sieves.found(patch.name()))
+                {
+                    valid.append(patch.name());
+                }
+            }
+            FatalIOErrorInFunction(dict_)
+                << "Entry 'patchMaterials': " << name << " is "
+                << (
+                       patchi < 0
+                     ? "not a patch of the mesh"
+                     : "not a wall or sieve patch"
+                   )
+                << "; expected one of the wall and sieve patches " << valid
+                << exit(FatalIOError);
         }
     }
 
@@ -911,22 +952,29 @@ void Foam::GrainCloud<Dim>::checkContactLaws() const
         }
     }
 
+    // Each missing pair once, also when a wall is of a grain material
     wordList missing;
+    labelPairHashSet listed;
+    auto check = [&](const label a, const label b)
+    {
+        const labelPair key(min(a, b), max(a, b));
+        if (!table.hasContactLaw(a, b) && listed.insert(key))
+        {
+            missing.append
+            (
+                materialNames_[key.first()] + "-" + materialNames_[key.second()]
+            );
+        }
+    };
     for (const label a : grainMaterials)
     {
         for (const label b : grainMaterials)
         {
-            if (a <= b && !table.hasContactLaw(a, b))
-            {
-                missing.append(materialNames_[a] + "-" + materialNames_[b]);
-            }
+            check(a, b);
         }
         for (const label b : wallMaterials)
         {
-            if (!table.hasContactLaw(a, b))
-            {
-                missing.append(materialNames_[a] + "-" + materialNames_[b]);
-            }
+            check(a, b);
         }
     }
     if (missing.size())
