@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Bouncing grain on a plane (REFERENCES.md section 5): rebound heights e^(2k) h0,
+// Bouncing grain on a plane (doc/reference.md section 5): rebound heights e^(2k) h0,
 // impacts at t_k = t0 (1 + 2 sum_{j<=k} e^j), t0 = sqrt(2 h0 / g), rest at
 // t0 (1 + e) / (1 - e). Tolerance 0.5 % at h = 1e-4 s.
 #include "nscdTestUtil.hpp"

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Free flight under constant force: with theta = 1/2 the Moreau-Jean update is
-// the exact parabola (REFERENCES.md section 5), so only round-off may differ.
+// the exact parabola (doc/reference.md section 5), so only round-off may differ.
 #include "nscdTestUtil.hpp"
 
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Disk and sphere on an incline (REFERENCES.md section 5): rolling without slip
+// Disk and sphere on an incline (doc/reference.md section 5): rolling without slip
 // iff tan(alpha) <= k mu (k = 3 disk, 3.5 sphere) with a = g sin / (1 + I/(m r^2)),
 // otherwise sliding with a = g (sin - mu cos). Constant forces: Moreau-Jean is
 // exact to solver tolerance, so accelerations are checked to 1e-8 relative.

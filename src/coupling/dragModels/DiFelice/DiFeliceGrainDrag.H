@@ -6,7 +6,7 @@ Class
     Foam::grainDragModels::DiFelice
 
 Description
-    The paper's drag law (DESIGN.md section 2), after Di Felice (1994), with
+    The paper's drag law (doc/reference.md section 2), after Di Felice (1994), with
     Dallavalle's single-sphere drag coefficient:
 
         D  = alpha^(2 - chi) Cd(Re) (pi d^2/4) (rho/2) |w| w

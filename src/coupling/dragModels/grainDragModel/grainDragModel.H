@@ -16,7 +16,7 @@ Description
             exponent    3.8;
         }
 
-    Convention (DESIGN.md section 2, REFERENCES.md "Conventions"). The grain
+    Convention (doc/reference.md section 2). The grain
     feels the pressure-gradient force -V grad(p) separately (buoyancy comes
     from it), so every law here is the drag only, written with the
     interstitial slip:

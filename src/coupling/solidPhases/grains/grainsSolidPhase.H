@@ -6,7 +6,7 @@ Class
     Foam::solidPhases::grains
 
 Description
-    Grains moved by libnscd, coupled to the fluid (DESIGN.md sections 2-3).
+    Grains moved by libnscd, coupled to the fluid (doc/theory/coupling.md and doc/reference.md section 2).
 
         solidPhase  grains;
         grainsCoeffs

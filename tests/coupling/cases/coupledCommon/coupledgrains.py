@@ -184,9 +184,9 @@ def disk_volume(d, depth):
     return math.pi * d * d / 4 * depth
 
 
-# --- closure (DESIGN.md section 2, REFERENCES.md section 1), for independent checks ---
+# --- closure (doc/reference.md sections 1-2), for independent checks ---
 def difelice_drag(alpha, slip, d, rho, mu, chi=3.8):
-    """|D| of DESIGN.md section 2: alpha^(2 - chi) Cd(Re) (pi d^2/4) (rho/2) |w|^2, Dallavalle
+    """|D| of doc/reference.md section 2: alpha^(2 - chi) Cd(Re) (pi d^2/4) (rho/2) |w|^2, Dallavalle
     Cd = (0.63 + 4.8/sqrt(Re))^2, Re = rho d alpha |w|/mu, w the interstitial slip [N]."""
     if slip == 0:
         return 0.0
