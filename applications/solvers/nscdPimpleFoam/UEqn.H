@@ -50,16 +50,21 @@ if (pimple.momentumPredictor())
         // The cell form of the drag, with the pressure gradient of the last
         // corrector's cell momentum balance (gradPrghCells, pEqn.H): at a
         // converged state this reproduces that corrector's velocity
-        solve
+        checkLinearSolve
         (
-            UEqn
-         ==
-            solid->Kd()*solid->UsDrag() - alpha*gradPrghCells
+            solve
+            (
+                UEqn
+             ==
+                solid->Kd()*solid->UsDrag() - alpha*gradPrghCells
+            ),
+            mesh,
+            CoNum
         );
     }
     else
     {
-        solve(UEqn == -fvc::grad(p_rgh));
+        checkLinearSolve(solve(UEqn == -fvc::grad(p_rgh)), mesh, CoNum);
     }
 
     fvOptions.correct(U);

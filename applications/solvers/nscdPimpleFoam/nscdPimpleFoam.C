@@ -31,6 +31,7 @@ Description
 #include "singlePhaseTransportModel.H"
 #include "PhaseIncompressibleTurbulenceModel.H"
 #include "nscdPimpleControl.H"
+#include "linearSolveGuard.H"
 #include "fvOptions.H"
 #include "solidPhase.H"
 #include "faceDrag.H"

@@ -99,6 +99,20 @@ if (solid->active())
     }
 }
 
+// A uniform part of grad(p_rgh) that the solid phase asks for (a periodic
+// suspension's weight: solidPhase.H), in the face momentum equations as the
+// faces' pressure differences are, with the same mobility
+const dimensionedVector meanGradPrgh
+(
+    "meanGradPrgh",
+    dimAcceleration,
+    solid->meanPressureGradient()
+);
+if (solid->active() && mag(meanGradPrgh.value()) > 0)
+{
+    phiHbyA -= alphaf*rAUf*(meanGradPrgh & mesh.Sf());
+}
+
 surfaceScalarField alphaPhiHbyA("alphaPhiHbyA", alphaf*phiHbyA);
 surfaceScalarField Dp("Dp", alphaf*alphaf*rAUf);
 
@@ -125,7 +139,12 @@ while (pimple.correctNonOrthogonal())
 
     pEqn.setReference(pRefCell, pRefValue - getRefCellValue(gh, pRefCell));
 
-    pEqn.solve(mesh.solver(p_rgh.select(pimple.finalInnerIter())));
+    checkLinearSolve
+    (
+        pEqn.solve(mesh.solver(p_rgh.select(pimple.finalInnerIter()))),
+        mesh,
+        CoNum
+    );
 
     if (pimple.finalNonOrthogonalIter())
     {
@@ -160,7 +179,8 @@ while (pimple.correctNonOrthogonal())
                 (
                     pEqn.flux()/Dp
                   - (dragPtr->phiDrag() - dragPtr->Kdf()*phi)/alphaf
-                );
+                )
+              + meanGradPrgh;
 
             // The cell velocity: Uexchange, less the smoothing of the
             // reconstruction. reconstruct(flux(.)) averages a cell's faces,

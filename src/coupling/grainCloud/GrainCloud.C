@@ -13,6 +13,7 @@
 #include "emptyPolyPatch.H"
 #include "uniformDimensionedFields.H"
 #include "OSspecific.H"
+#include "checkEntries.H"
 #include "IFstream.H"
 
 #include "nscd/System.hpp"
@@ -179,6 +180,7 @@ void Foam::GrainCloud<Dim>::readSettings()
     for (const word& name : materialNames_)
     {
         const dictionary& material = materials.subDict(name);
+        checkEntries(material, {"density"});
         const scalar density = material.get<scalar>("density");
         if (!(density > 0) || !std::isfinite(density))
         {
@@ -195,6 +197,7 @@ void Foam::GrainCloud<Dim>::readSettings()
     labelPairHashSet pairsGiven;
     for (const dictionary& law : laws)
     {
+        checkEntries(law, {"materials", "friction", "restitution"});
         const wordList pair(law.get<wordList>("materials"));
         if (pair.size() != 2)
         {
@@ -235,6 +238,17 @@ void Foam::GrainCloud<Dim>::readSettings()
 
     // Contact solver
     const dictionary& solver = dict_.subDict("contactSolver");
+    checkEntries
+    (
+        solver,
+        {
+            "tolerance", "maxIterations", "theta", "relaxation",
+            "alertDistance", "skin", "penetrationTolerance",
+            "overlapTolerance", "maxProjectionIterations", "acceleration",
+            "nesterovBlockContacts", "restartFactor", "quietBlockRevisit",
+            "dormantContacts", "sweepOrder", "reorderInterval"
+        }
+    );
     nscd::StepSettings& settings = sys.settings();
     // Optional choices: absent means libnscd's default (SolverSettings)
     auto readChoice =
@@ -682,10 +696,25 @@ void Foam::GrainCloud<Dim>::readGrains()
     // Grain centres written in the positions format (by hand or by other
     // tools) are checked here: OpenFOAM would move a centre outside the
     // mesh onto the boundary with a warning, or stop without naming the grain
+    // A 2D grain is put on the mesh's mid-plane only from within its slab:
+    // a centre outside it is a wrong coordinate, not a rounding
+    const boundBox& bounds = mesh_.bounds();
+    auto checkInSlab = [&](const point& x, const label id, const fileName& file)
+    {
+        if (Dim == 2 && (x.z() < bounds.min().z() || x.z() > bounds.max().z()))
+        {
+            FatalErrorInFunction
+                << "Grain " << id << " of " << file << " at " << x
+                << " is outside the 2D mesh's thickness, z in ["
+                << bounds.min().z() << ", " << bounds.max().z() << "]"
+                << exit(FatalError);
+        }
+    };
     List<point> written(readWrittenPositions(dir));
     forAll(written, id)
     {
         point x = written[id];
+        checkInSlab(x, id, dir/"positions");
         if (Dim == 2)
         {
             x.z() = midPlaneZ_;
@@ -778,6 +807,7 @@ void Foam::GrainCloud<Dim>::readGrains()
     for (const passiveParticle& p : particles)
     {
         point x = position.size() ? position[id] : p.position();
+        checkInSlab(x, id, dir/(position.size() ? "position" : "positions"));
         if (Dim == 2)
         {
             x.z() = midPlaneZ_;
@@ -868,6 +898,22 @@ void Foam::GrainCloud<Dim>::readState()
     );
     if (!state.headerOk())
     {
+        // Grains the solver wrote (their fluid forces are written with
+        // them) continue a run: without the contact impulses of its last
+        // step the warm start is lost and the run differs from the one it
+        // continues (by 1e-3 m/s after 50 steps, measured)
+        const bool solverWritten =
+            isFile(cloudDir(mesh_.time().timeName())/"Ffluid");
+        if (solverWritten && !dict_.getOrDefault<bool>("restartCold", false))
+        {
+            FatalIOErrorInFunction(dict_)
+                << "Restart without the contact state: "
+                << state.objectPath() << " is missing, but the grains of "
+                << cloudDir(mesh_.time().timeName()) << " were written by"
+                << " a run. Restore it, or set 'restartCold yes;' in "
+                << dict_.name() << " to continue without the warm start"
+                << exit(FatalIOError);
+        }
         return;
     }
 
@@ -1145,12 +1191,13 @@ void Foam::GrainCloud<Dim>::evolve(const scalar deltaT)
         travel = std::max(travel, 0.5*deltaT*(mag(v0) + mag(vEnd)));
     }
     const scalar allowed = maxGrainDisplacement_*smallestRadius_;
-    label nSub = allowed > 0 ? label(std::ceil(travel/allowed)) : 1;
-    nSub = std::min(std::max(nSub, label(1)), maxSubSteps_);
+    const label wanted = allowed > 0 ? label(std::ceil(travel/allowed)) : 1;
+    const label nSub = std::min(std::max(wanted, label(1)), maxSubSteps_);
     const scalar h = deltaT/nSub;
 
     report_ = grainStepReport();
     report_.subSteps = nSub;
+    report_.subStepsWanted = wanted > maxSubSteps_ ? wanted : 0;
     dragVelocities_ = Zero;
     // without a stored state every evolve is a step of its own (storeState)
     if (!engine_->haveSaved)

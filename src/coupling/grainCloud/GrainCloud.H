@@ -62,7 +62,12 @@ Description
             maxProjectionIterations 200; // >= 0 passes; 0: no projection
         }
         maxGrainDisplacement 0.1;   // per grain sub-step, in smallest radii
-        maxSubSteps     100;
+        maxSubSteps     100;        // a step that wants more is marked CAPPED
+        restartCold     no;         // optional: yes restarts without nscdState
+
+    Every entry of these dictionaries (grainsCoeffs, each material, each
+    contact law, contactSolver) must be one of the entries above, or the run
+    stops listing them (checkEntries.H).
 
     Contact geometry from the mesh: every wall patch and every sieve patch
     becomes a wall mesh (triangles in 3D, the in-plane edges of its faces as
@@ -84,7 +89,10 @@ Description
                   (output only)
     written with 17 significant digits, and for exact restarts
     <time>/uniform/lagrangian/<cloud>/nscdState: storage order, step count and
-    the warm-start contact impulses.
+    the warm-start contact impulses. Grains written by a run (they carry
+    Ffluid) without that file stop the restart with an error unless
+    restartCold is set. In 2D a centre outside the mesh's z slab is an
+    error; within it, it is put on the mid-plane.
 
 SourceFiles
     GrainCloud.C

@@ -63,6 +63,9 @@ struct grainCloudStatistics
 struct grainStepReport
 {
     label subSteps = 0;
+    //- Sub-steps maxGrainDisplacement asked for, when maxSubSteps capped them
+    //  (0: not capped)
+    label subStepsWanted = 0;
     //- Of the last sub-step
     label contacts = 0;
     label activeContacts = 0;

@@ -4,6 +4,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "nscdPimpleControl.H"
+#include "checkEntries.H"
 
 void Foam::nscdPimpleControl::readCoupling()
 {
@@ -12,19 +13,12 @@ void Foam::nscdPimpleControl::readCoupling()
 
     iterated_ = couplingDict != nullptr;
     tolerance_ = 1e-3;
-    maxUnconvergedSteps_ = 0;
+    // Without grainCoupling, steps are judged and counted but never stop
+    // the run; with it, none may end unconverged unless allowed
+    maxUnconvergedSteps_ = iterated_ ? 0 : -1;
     if (couplingDict)
     {
-        for (const entry& e : *couplingDict)
-        {
-            if (e.keyword() != "tolerance" && e.keyword() != "maxUnconvergedSteps")
-            {
-                FatalIOErrorInFunction(*couplingDict)
-                    << "Unknown entry '" << e.keyword() << "' in "
-                    << couplingDict->name() << "; valid entries: tolerance,"
-                    << " maxUnconvergedSteps" << exit(FatalIOError);
-            }
-        }
+        checkEntries(*couplingDict, {"tolerance", "maxUnconvergedSteps"});
         couplingDict->readIfPresent("tolerance", tolerance_);
         couplingDict->readIfPresent("maxUnconvergedSteps", maxUnconvergedSteps_);
         if (!(tolerance_ > 0 && tolerance_ < 1))
@@ -71,6 +65,34 @@ Foam::nscdPimpleControl::nscdPimpleControl(fvMesh& mesh, solidPhase& solid)
             << dict().name() << ": the fluid-solid coupling is staggered"
             << " and whether it converges is not measured: grainCoupling"
             << " needs at least 2 outer correctors" << endl;
+    }
+    else if (coupled_ && nCorrPIMPLE_ < 2)
+    {
+        Info<< algorithmName_ << ": 1 outer corrector: the fluid-solid"
+            << " coupling is staggered, its convergence is not measured"
+            << nl << endl;
+    }
+    else if (coupled_ && !iterated_)
+    {
+        Info<< algorithmName_ << ": " << nCorrPIMPLE_ << " outer correctors"
+            << " per step; a step whose outer change exceeds " << tolerance_
+            << " is reported and counted (add PIMPLE/grainCoupling to iterate"
+            << " the correctors to a tolerance)" << nl << endl;
+    }
+}
+
+
+Foam::nscdPimpleControl::~nscdPimpleControl()
+{
+    const label unconvergedSteps = solid_.unconvergedOuterLoops();
+    if (coupled_ && !iterated_ && unconvergedSteps > 0)
+    {
+        WarningInFunction
+            << unconvergedSteps << " steps of this run ended with the"
+            << " fluid-solid coupling unconverged (outer change above "
+            << tolerance_ << " after nOuterCorrectors " << nCorrPIMPLE_
+            << "): add PIMPLE/grainCoupling to " << dict().name()
+            << " to iterate the outer correctors to a tolerance" << endl;
     }
 }
 
@@ -122,7 +144,7 @@ bool Foam::nscdPimpleControl::criteriaSatisfied()
 bool Foam::nscdPimpleControl::loop()
 {
     const bool more = pimpleControl::loop();
-    if (more || !coupled_ || !iterated_)
+    if (more || !coupled_)
     {
         return more;
     }
@@ -144,9 +166,17 @@ bool Foam::nscdPimpleControl::loop()
         Info<< algorithmName_ << ": coupling NOT CONVERGED in "
             << nCorrPIMPLE_ << " outer correctors, outer change " << change
             << " > " << tolerance_ << " (" << unconvergedSteps
-            << " such steps so far, limit maxUnconvergedSteps "
-            << maxUnconvergedSteps_ << ")" << endl;
-        if (unconvergedSteps > maxUnconvergedSteps_)
+            << " such steps so far";
+        if (maxUnconvergedSteps_ >= 0)
+        {
+            Info<< ", limit maxUnconvergedSteps " << maxUnconvergedSteps_;
+        }
+        else
+        {
+            Info<< "; PIMPLE/grainCoupling would iterate them";
+        }
+        Info<< ")" << endl;
+        if (maxUnconvergedSteps_ >= 0 && unconvergedSteps > maxUnconvergedSteps_)
         {
             FatalIOErrorInFunction(dict())
                 << "The fluid-solid coupling did not converge to PIMPLE/"

@@ -25,22 +25,29 @@ Description
             }
         }
 
-    Without grainCoupling every step takes nOuterCorrectors correctors and
-    the coupling is not judged (pimpleControl's behaviour). With a solid
-    phase that does not depend on the flow there is nothing to iterate: a
-    warning says that the entry is not used.
+    Without grainCoupling every step takes nOuterCorrectors correctors
+    (pimpleControl's behaviour), and the coupling is still judged: a step
+    whose last outer change exceeds the default tolerance is logged and
+    counted the same way, the run goes on, and at its end a warning gives
+    the count. With a solid phase that does not depend on the flow there is
+    nothing to iterate: a warning says that the entry is not used.
 
     The corrector whose solid update brings the change within the tolerance
     is made the final one (final solver settings and relaxation factors);
     a converged step takes at least two correctors, the first and the one
     that measures the change. PIMPLE's residualControl, where given, must be
     met as well. With nOuterCorrectors 1 the coupling is staggered and its
-    convergence cannot be measured: a warning says so at start.
+    convergence cannot be measured: the log says so at start.
 
     An unconverged step is marked in its grain log line (outer change ...
     NOT CONVERGED) and counted in the PIMPLE line and in grainStatistics
-    (unconvergedOuterLoops); past maxUnconvergedSteps such steps in the run
-    the run stops with a FatalIOError naming the entries.
+    (unconvergedOuterLoops); with grainCoupling, past maxUnconvergedSteps
+    such steps in the run the run stops with a FatalIOError naming the
+    entries. A fluid that blows up is stopped by the solver's linear-solve
+    guard (linearSolveGuard.H), not here: the size of one step's outer
+    change does not tell divergence (a grain's centre crossing a face under
+    the centre projection changes the forces by more than their size in one
+    corrector of a run that is right).
 
 SourceFiles
     nscdPimpleControl.C
@@ -69,6 +76,8 @@ class nscdPimpleControl
     bool iterated_;
 
     scalar tolerance_;
+
+    //- Steps that may end unconverged; negative: any number (no grainCoupling)
     label maxUnconvergedSteps_;
 
     //- The current corrector was made the final one by the coupling
@@ -81,7 +90,8 @@ public:
 
     nscdPimpleControl(fvMesh& mesh, solidPhase& solid);
 
-    virtual ~nscdPimpleControl() = default;
+    //- Warns about the run's unconverged steps when nothing iterated them
+    virtual ~nscdPimpleControl();
 
     virtual bool read();
 

@@ -40,16 +40,19 @@ Foam::grainDragModels::DiFelice::DiFelice(const dictionary& coeffs)
     {
         variableExponent_ = true;
     }
-    else if (tok.isNumber() && std::isfinite(tok.number()))
+    else if (tok.isNumber() && tok.number() >= 1 && tok.number() <= 6)
     {
+        // Di Felice's exponent lies between 2.65 and 3.7 over the Reynolds
+        // number; the paper's alpha^-1.8 is 3.8: a value outside [1, 6] is
+        // a typing error, not a closure
         exponent_ = tok.number();
     }
     else
     {
         FatalIOErrorInFunction(coeffs)
             << "Entry 'exponent' of " << typeName << "Coeffs: expected a"
-            << " number (3.8 for the paper's alpha^-1.8) or the word"
-            << " variable, found " << tok.info() << exit(FatalIOError);
+            << " number in [1, 6] (3.8 for the paper's alpha^-1.8) or the"
+            << " word variable, found " << tok.info() << exit(FatalIOError);
     }
     ePtr->checkITstream(is);
 }

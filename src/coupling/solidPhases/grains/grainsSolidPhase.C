@@ -9,6 +9,8 @@
 #include "uniformDimensionedFields.H"
 #include "zeroGradientFvPatchFields.H"
 #include "faceDrag.H"
+#include "checkEntries.H"
+#include "emptyPolyPatch.H"
 
 #include <cmath>
 
@@ -95,6 +97,7 @@ Foam::solidPhases::grains::grains
     ),
     alphaMin_(coeffs_.get<scalar>("alphaMin")),
     onClip_(clipActionNames.get("onClip", coeffs_)),
+    meanPressureGradient_(Zero),
     clippedCells_(0),
     minRawAlpha_(1),
     clippedVolume_(0),
@@ -109,6 +112,25 @@ Foam::solidPhases::grains::grains
     timeContact_(0),
     timeCoupling_(0)
 {
+    // The entries this phase, its cloud, drag model and projection read; the
+    // coefficients of models not selected may stay, for switching models
+    wordList validEntries
+    ({
+        "mode", "cloud", "materials", "contactLaws", "wallMaterial",
+        "patchMaterials", "sievePatches", "contactSolver",
+        "maxGrainDisplacement", "maxSubSteps", "drag", "porosity", "alphaMin",
+        "onClip", "meanPressureGradient", "restartCold"
+    });
+    for (const word& model : grainDragModel::dictionaryConstructorTablePtr_->sortedToc())
+    {
+        validEntries.append(model + "Coeffs");
+    }
+    for (const word& model : grainProjection::dictionaryConstructorTablePtr_->sortedToc())
+    {
+        validEntries.append(model + "Coeffs");
+    }
+    checkEntries(coeffs_, validEntries);
+
     if (!(alphaMin_ > 0 && alphaMin_ < 1))
     {
         FatalIOErrorInFunction(coeffs_)
@@ -155,6 +177,21 @@ Foam::solidPhases::grains::grains
     }
     projection_ =
         grainProjection::New(mesh, coeffs_, cloud_->referenceDiameter());
+
+    const word meanGradient
+    (
+        coeffs_.getOrDefault<word>("meanPressureGradient", "none")
+    );
+    if (meanGradient == "balanceWeight")
+    {
+        balanceWeight(mesh);
+    }
+    else if (meanGradient != "none")
+    {
+        FatalIOErrorInFunction(coeffs_)
+            << "Entry 'meanPressureGradient': expected none or balanceWeight,"
+            << " found " << meanGradient << exit(FatalIOError);
+    }
 
     // The grain fields are results: write them with the fluid's
     alpha_.writeOpt() = IOobject::AUTO_WRITE;
@@ -278,6 +315,40 @@ void Foam::solidPhases::grains::project()
     }
     Kd_.correctBoundaryConditions();
     UsDrag_.correctBoundaryConditions();
+}
+
+
+
+void Foam::solidPhases::grains::balanceWeight(const fvMesh& mesh)
+{
+    if (dry_)
+    {
+        FatalIOErrorInFunction(coeffs_)
+            << "Entry 'meanPressureGradient balanceWeight': there is no fluid"
+            << " in dry mode" << exit(FatalIOError);
+    }
+    for (const polyPatch& patch : mesh.boundaryMesh())
+    {
+        if (!patch.coupled() && !isA<emptyPolyPatch>(patch) && !patch.empty())
+        {
+            FatalIOErrorInFunction(coeffs_)
+                << "Entry 'meanPressureGradient balanceWeight' needs a domain"
+                << " periodic in every direction (cyclic or empty patches"
+                << " only), found patch " << patch.name() << " of type "
+                << patch.type() << ": there the boundary carries the weight"
+                << exit(FatalIOError);
+        }
+    }
+    const vector g
+    (
+        mesh.time().lookupObject<uniformDimensionedVectorField>("g").value()
+    );
+    const scalar buoyantMass =
+        gSum(cloud_->masses()) - rho_*gSum(cloud_->volumes());
+    meanPressureGradient_ = buoyantMass*g/(rho_*gSum(mesh.V()));
+    Info<< "    mean pressure gradient " << meanPressureGradient_
+        << " m/s^2 (balanceWeight: the grains' buoyant weight "
+        << buoyantMass*mag(g) << " N over the domain)" << nl;
 }
 
 
@@ -446,7 +517,13 @@ void Foam::solidPhases::grains::endStep()
 
     Info<< "grains " << cloud_->size()
         << ", contacts " << r.contacts << " (" << r.activeContacts
-        << " active), sub-steps " << r.subSteps
+        << " active), sub-steps " << r.subSteps;
+    if (r.subStepsWanted > 0)
+    {
+        // The grains move further per sub-step than maxGrainDisplacement
+        Info<< " (CAPPED by maxSubSteps: " << r.subStepsWanted << " wanted)";
+    }
+    Info
         << ", NLGS " << r.iterations << " sweeps (max " << r.maxIterations
         << "), residual " << r.residual
         << (r.converged ? "" : " NOT CONVERGED")

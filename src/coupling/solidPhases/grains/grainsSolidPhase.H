@@ -22,7 +22,18 @@ Description
             dividedCoeffs { smoothingLength 0; }
             alphaMin    0.3;        // alpha is clipped here ...
             onClip      report;     // ... and the clipping logged, or fatal
+            meanPressureGradient none;  // or balanceWeight (below)
         }
+
+    meanPressureGradient balanceWeight: for a domain periodic in every
+    direction (no wall or open boundary carries the suspension's weight,
+    which would otherwise accelerate fluid and grains together), a uniform
+    pressure gradient G = sum_i (m_i - rho V_i) g / (rho V_domain) is added to
+    grad(p_rgh), felt by the fluid (alpha G per unit volume) and by the
+    grains (V_i G), so that it carries the grains' buoyant weight and the
+    mixture's momentum is conserved: the frame of a homogeneous settling
+    suspension, as in the periodic boxes of hindered-settling studies. The
+    written p lacks that linear part.
 
     The fluid's density `rho` and kinematic viscosity `nu` come from
     constant/transportProperties (Newtonian).
@@ -150,6 +161,10 @@ private:
     scalar alphaMin_;
     clipAction onClip_;
 
+    //- The uniform part of grad(p_rgh) that carries the grains' buoyant
+    //  weight (meanPressureGradient balanceWeight), else zero [m/s^2]
+    vector meanPressureGradient_;
+
     // Last projection
 
         label clippedCells_;
@@ -188,6 +203,10 @@ private:
         scalar timeCoupling_;
 
 
+    //- Set meanPressureGradient_ to carry the grains' buoyant weight,
+    //  checking that the domain is periodic
+    void balanceWeight(const fvMesh& mesh);
+
     //- alpha, Us, Kd, UsDrag from the cloud
     void project();
 
@@ -204,6 +223,11 @@ public:
     virtual bool active() const { return true; }
 
     virtual bool solveFluid() const { return !dry_; }
+
+    virtual vector meanPressureGradient() const
+    {
+        return meanPressureGradient_;
+    }
 
     virtual bool dependsOnFlow() const { return !dry_; }
 

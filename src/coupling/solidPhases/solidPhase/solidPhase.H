@@ -117,6 +117,12 @@ public:
         //- Solid volume flux (1 - alpha) Us through the faces [m^3/s]
         virtual tmp<surfaceScalarField> phiSolid() const;
 
+        //- The uniform part of grad(p_rgh) [m/s^2], in a domain periodic
+        //  along gravity where no wall carries the solid's weight: the
+        //  solver adds it to the pressure gradient the fluid and the solid
+        //  feel. Zero unless the solid phase is asked to balance its weight
+        virtual vector meanPressureGradient() const { return Zero; }
+
         //- False in a dry granular run: the solver then solves no fluid
         virtual bool solveFluid() const { return true; }
 

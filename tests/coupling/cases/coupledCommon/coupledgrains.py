@@ -135,7 +135,8 @@ _LINE = re.compile(r"^grains (\d+), contacts (\d+) \((\d+) active\).*$", re.M)
 def grain_lines(log_path):
     """Per-step log lines as dicts: count, contacts, active, residual, interpenetration, minAlpha,
     clipped, clippedVolume (solid volume over the alphaMin limit, m^3), volumeError, dragImbalance
-    (None in dry mode), outerChange (None with one outer corrector), converged, line."""
+    (None in dry mode), outerChange (None with one outer corrector), converged (the contact solve),
+    outerConverged (the outer loop: False when its change is marked NOT CONVERGED), line."""
     out = []
     for m in _LINE.finditer(open(log_path).read()):
         line = m.group(0)
@@ -149,7 +150,8 @@ def grain_lines(log_path):
             "contacts": int(m.group(2)),
             "active": int(m.group(3)),
             "residual": grab(r"residual (%s)" % NUMBER),
-            "converged": "NOT CONVERGED" not in line,
+            "converged": re.search(r"residual \S+ NOT CONVERGED", line) is None,
+            "outerConverged": re.search(r"outer change \S+ NOT CONVERGED", line) is None,
             "interpenetration": grab(r"max interpenetration (%s)" % NUMBER),
             "minAlpha": grab(r"min alpha (%s)" % NUMBER),
             "clipped": int(grab(r"clipped (\d+) cells")),
