@@ -34,6 +34,9 @@
 //       SolverSettings::restartFactor (default: the library's; 1: restart on any growth, the rule until 2026-12-22).
 //   deposit ... --dormant 0|1
 //       SolverSettings::dormantContacts off|on (default: the library's automatic; 0: every contact in every sweep).
+//   deposit ... --return-memory
+//       hands freed pages back to the OS (StepSettings::returnFreedMemory; the
+//       memory figures of memory-release.md were measured so)
 //   deposit ... --periodic
 //       periodic side boundaries (System::setPeriodicity over the footprint) instead of
 //       the side walls: the floor is the only wall, so every N has the same physics
@@ -105,6 +108,7 @@ struct Options {
   bool initOnly = false;
   bool trace = false;  // one line per step on stderr
   bool periodic = false;  // --periodic: side boundaries periodic instead of walls
+  bool returnMemory = false;  // --return-memory: StepSettings::returnFreedMemory
   double window = 0.0; // > 0: also report the cost of the steps up to this physical time
 };
 
@@ -301,6 +305,7 @@ nscd::StepSettings stepSettings(const Options& o) {
   if (!o.sweep.empty()) settings.solver.sweepOrder = sweepOrder(o.sweep);
   if (o.block >= 0) settings.solver.nesterovBlockContacts = o.block;
   if (o.skin > 0.0) settings.skin = o.skin;
+  settings.returnFreedMemory = o.returnMemory;
   if (o.quietRevisit >= 0) settings.solver.quietBlockRevisit = o.quietRevisit;
   settings.solver.restartFactor = o.restartFactor;
   if (o.dormant >= 0) settings.solver.dormantContacts = dormancy(o.dormant);
@@ -658,6 +663,7 @@ Options parse(int argc, char** argv) {
     else if (a == "--init-only") o.initOnly = true;
     else if (a == "--trace") o.trace = true;
     else if (a == "--periodic") o.periodic = true;
+    else if (a == "--return-memory") o.returnMemory = true;
     else if (a == "--window") o.window = std::stod(next());
     else throw std::runtime_error("unknown option " + a);
   }

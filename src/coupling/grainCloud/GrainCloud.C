@@ -441,6 +441,10 @@ void Foam::GrainCloud<Dim>::readSettings()
             << "Need maxGrainDisplacement > 0 and maxSubSteps >= 1"
             << exit(FatalIOError);
     }
+    // Off by default: the solver's own fields would be faulted in again
+    // after every step (StepSettings::returnFreedMemory)
+    settings.returnFreedMemory =
+        dict_.getOrDefault<bool>("returnFreedMemory", false);
 
     // Gravity: constant/g, read by the solver
     const auto& g =

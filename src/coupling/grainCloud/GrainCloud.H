@@ -64,6 +64,9 @@ Description
         maxGrainDisplacement 0.1;   // per grain sub-step, in smallest radii
         maxSubSteps     100;        // a step that wants more is marked CAPPED
         restartCold     no;         // optional: yes restarts without nscdState
+        returnFreedMemory no;       // optional: yes hands libnscd's freed pages
+                                    // back to the OS (less resident memory,
+                                    // a coupled step 20-26 % slower)
 
     Every entry of these dictionaries (grainsCoeffs, each material, each
     contact law, contactSolver) must be one of the entries above, or the run

@@ -19,12 +19,14 @@ namespace nscd::detail {
 // re-allocated every step in a changing order, so the holes they leave added
 // ~40 % to the peak resident memory of the dry-deposit benchmark (3D N = 1e4,
 // first 0.06 s: 1830 B per grain, 1310 with glibc's mmap threshold pinned).
-// So the pages of a big buffer of our own are handed back just before it is
-// freed (one madvise), and after a neighbour-list rebuild, whose triangulation
-// is freed inside CGAL in many blocks, glibc's own malloc_trim does it (a walk
-// over the heap's free blocks: too slow to run every step, ~10 % of a small
-// step, but rebuilds are rarer). Only for at least 128 KiB, glibc's initial mmap
-// threshold (what it would have mapped and unmapped anyway).
+// So, when StepSettings::returnFreedMemory asks for it, the pages of a big
+// buffer of our own are handed back just before it is freed (one madvise), and
+// after a neighbour-list rebuild, whose triangulation is freed inside CGAL in
+// many blocks, glibc's own malloc_trim does it (a walk over the heap's free
+// blocks: too slow to run every step, ~10 % of a small step, but rebuilds are
+// rarer). Only for at least 128 KiB, glibc's initial mmap threshold (what it
+// would have mapped and unmapped anyway). Off by default: a host program that
+// allocates between steps faults the pages in again.
 inline constexpr std::size_t kReleaseThreshold = std::size_t(128) << 10;
 
 // The whole pages inside [data, data + bytes), minus a margin at both ends for
@@ -43,8 +45,8 @@ inline void releasePages(const void* data, std::size_t bytes) {
 #endif
 }
 
-template<class T> void freeVector(std::vector<T>& v) {
-  releasePages(v.data(), v.capacity() * sizeof(T));
+template<class T> void freeVector(std::vector<T>& v, bool returnPages) {
+  if (returnPages) releasePages(v.data(), v.capacity() * sizeof(T));
   std::vector<T>().swap(v);
 }
 

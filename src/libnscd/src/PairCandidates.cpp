@@ -72,7 +72,7 @@ template<int Dim> bool PairCandidates<Dim>::update(const Vec* x, const double* r
   if (rebuilt) {
     std::vector<GrainPair<Dim>> pairs = impl_->search->takeCandidates();
     packed_.assign(pairs);
-    freeVector(pairs);
+    freeVector(pairs, returnFreedMemory_);
     ++rebuilds_;
   }
   return rebuilt;

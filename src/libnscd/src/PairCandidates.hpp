@@ -36,6 +36,9 @@ template<int Dim> class PairCandidates {
   explicit PairCandidates(double skin);
   ~PairCandidates();
   void setPeriodic(const std::array<bool, Dim>& periodic, const Vec& lo, const Vec& hi);
+  // Whether a rebuild hands the pages of its freed list back to the OS
+  // (StepSettings::returnFreedMemory)
+  void setReturnFreedMemory(bool returnFreedMemory) { returnFreedMemory_ = returnFreedMemory; }
   // Superset of all pairs with gap <= alert. Returns true if the list was rebuilt.
   bool update(const Vec* positions, const double* radii, int n, double alert);
   // f(const GrainPair<Dim>&) for every candidate, in the order the search built them.
@@ -51,6 +54,7 @@ template<int Dim> class PairCandidates {
   std::unique_ptr<Impl> impl_;
   PackedPairs<Dim> packed_;
   int rebuilds_ = 0;
+  bool returnFreedMemory_ = false;
 };
 
 }  // namespace nscd::detail

@@ -321,8 +321,8 @@ template<int Dim> StepReport System<Dim>::step(double h) {
   }
   // The last step's contacts go now, before the neighbour search may build its
   // triangulation: the two never need to coexist (peak memory).
-  freeVector(problem_.contacts);
-  freeVector(problemExtra_);
+  freeVector(problem_.contacts, settings_.returnFreedMemory);
+  freeVector(problemExtra_, settings_.returnFreedMemory);
   std::vector<int>().swap(problemStableIds_);
   // Free velocities (implicit Euler drag) and effective masses, one expression
   // for the alert below and for the problem. The problem's body arrays are filled
@@ -383,10 +383,12 @@ template<int Dim> StepReport System<Dim>::step(double h) {
     pairSearch_ = std::make_unique<detail::PairCandidates<Dim>>(searchSkin_);
     pairSearch_->setPeriodic(periodicity_.periodic, periodicity_.lo, periodicity_.hi);
   }
+  if (n > 0) pairSearch_->setReturnFreedMemory(settings_.returnFreedMemory);
   if (n > 0)
     report.neighbourListRebuilt = pairSearch_->update(grains_.position.data(), grains_.radius.data(), n, alert);
   // a rebuild has freed its triangulation and work arrays, ~500 B per grain (3D)
-  if (report.neighbourListRebuilt) releaseFreedHeapPages(static_cast<std::size_t>(n) * (Dim == 3 ? 500 : 200));
+  if (report.neighbourListRebuilt && settings_.returnFreedMemory)
+    releaseFreedHeapPages(static_cast<std::size_t>(n) * (Dim == 3 ? 500 : 200));
 
   // the problem's bodies at their exact size (grains + walls): push_back would double it
   const std::size_t nBodies = static_cast<std::size_t>(n) + walls_.size();
@@ -567,11 +569,11 @@ template<int Dim> StepReport System<Dim>::step(double h) {
       add(f.a, f.b, f.element, f.gap, f.normal);
     }
   }
-  freeVector(grainFound);
-  freeVector(wallFound);
+  freeVector(grainFound, settings_.returnFreedMemory);
+  freeVector(wallFound, settings_.returnFreedMemory);
   // The warm-start memory has been read; it is rebuilt from the solution at the
   // end of the step, so it need not sit beside the solver's arrays (peak memory).
-  freeVector(memory_);
+  freeVector(memory_, settings_.returnFreedMemory);
   // Free angular velocities, in the grains' own array: it goes to the solver and
   // comes back with the end-of-step values, so no copy of it sits beside the
   // solver's bodies (24 B per grain in 3D). Nothing from here to the update throws
@@ -641,9 +643,9 @@ template<int Dim> StepReport System<Dim>::step(double h) {
   problem_.angularVelocity = std::vector<AngVec>();
   grains_.angularVelocity.resize(n);  // drops the walls' entries, keeps the capacity for the next step
   walls_.advance(h);
-  freeVector(gapEnd);
-  freeVector(correction);
-  freeVector(problem_.velocity);  // read back; re-made at the next step
+  freeVector(gapEnd, settings_.returnFreedMemory);
+  freeVector(correction, settings_.returnFreedMemory);
+  freeVector(problem_.velocity, settings_.returnFreedMemory);  // read back; re-made at the next step
 
   // warm-start memory for the next step, at its exact size
   std::size_t nActive = 0;

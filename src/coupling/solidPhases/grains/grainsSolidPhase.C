@@ -119,7 +119,7 @@ Foam::solidPhases::grains::grains
         "mode", "cloud", "materials", "contactLaws", "wallMaterial",
         "patchMaterials", "sievePatches", "contactSolver",
         "maxGrainDisplacement", "maxSubSteps", "drag", "porosity", "alphaMin",
-        "onClip", "meanPressureGradient", "restartCold"
+        "onClip", "meanPressureGradient", "restartCold", "returnFreedMemory"
     });
     for (const word& model : grainDragModel::dictionaryConstructorTablePtr_->sortedToc())
     {

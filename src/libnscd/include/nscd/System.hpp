@@ -56,6 +56,12 @@ struct StepSettings {
   double penetrationTolerance = 1e-3;
   int maxProjectionIterations = 200;  // cap on the projection's passes (0: no projection)
   bool recordContactProblem = false;  // keep the last step's problem for writeLastContactProblem
+  // Hand the pages of the step's big freed buffers back to the OS (madvise) and,
+  // after a neighbour-list rebuild, the heap's free pages (glibc malloc_trim, which
+  // acts on the whole process): a smaller resident memory for a grains-only
+  // program, but a host that allocates between steps (a fluid solver) faults
+  // them in again every step (measured: a coupled step 20-26 % slower).
+  bool returnFreedMemory = false;
 };
 
 struct StepReport {
