@@ -22,6 +22,7 @@ SourceFiles
 
 #include "dictionary.H"
 #include "wordList.H"
+#include "FlatOutput.H"
 
 namespace Foam
 {

@@ -4,6 +4,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "grainRegion.H"
+#include "checkEntries.H"
 #include "mathematicalConstants.H"
 #include "ListOps.H"
 
@@ -477,6 +478,18 @@ Foam::grainRegion::grainRegion
 
     // Shape
     const word shape = dict_.get<word>("shape");
+    {
+        wordList valid
+        ({
+            "shape", "arrangement", "diameter", "solidFraction", "material",
+            "velocity", "angularVelocity"
+        });
+        valid.append
+        (
+            shape == "box" ? wordList({"min", "max"}) : wordList({"centre", "radius"})
+        );
+        checkEntries(dict_, valid);
+    }
     if (shape == "sphere")
     {
         shape_ = shapeType::sphere;
@@ -584,6 +597,7 @@ Foam::grainRegion::grainRegion
     if (dict_.isDict("diameter"))
     {
         const dictionary& dd = dict_.subDict("diameter");
+        checkEntries(dd, {"distribution", "min", "max"});
         const word distribution = dd.get<word>("distribution");
         if (distribution != "uniform")
         {

@@ -155,6 +155,7 @@ Usage
 #include "mathematicalConstants.H"
 
 #include "grainRegion.H"
+#include "checkEntries.H"
 
 #include <memory>
 
@@ -379,6 +380,7 @@ int main(int argc, char *argv[])
     #include "setSystemMeshDictionaryIO.H"
     Info<< "Reading " << dictIO.objectPath() << nl << endl;
     IOdictionary setGrainsDict(dictIO);
+    checkEntries(setGrainsDict, {"seed", "regions", "cloud", "maxAttempts"});
 
     // Cloud name: nscdSetGrainsDict, else grainsCoeffs, else "grains"
     const word solverCloud =

@@ -72,6 +72,8 @@ public:
 
     virtual ~DiFelice() = default;
 
+    virtual wordList coefficientNames() const { return {"exponent"}; }
+
     //- Di Felice's chi(Re), Re the superficial Reynolds number >= 0
     static scalar variableExponent(const scalar Re);
 

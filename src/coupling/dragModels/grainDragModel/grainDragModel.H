@@ -93,6 +93,10 @@ public:
 
     // Member Functions
 
+        //- The entries the model reads from its <type>Coeffs dictionary
+        //  (none by default); any other entry there is an input error
+        virtual wordList coefficientNames() const { return wordList(); }
+
         //- Drag coefficient per unit grain volume K [kg m^-3 s^-1]: the drag
         //  on a grain of volume V is K V (U - u).
         //  \param alpha    local fluid volume fraction

@@ -4,6 +4,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "grainDragModel.H"
+#include "checkEntries.H"
 
 Foam::autoPtr<Foam::grainDragModel> Foam::grainDragModel::New
 (
@@ -27,8 +28,14 @@ Foam::autoPtr<Foam::grainDragModel> Foam::grainDragModel::New
         ) << exit(FatalIOError);
     }
 
-    return autoPtr<grainDragModel>
+    autoPtr<grainDragModel> model
     (
         cstrIter()(dict.optionalSubDict(modelType + "Coeffs"))
     );
+    const dictionary* coeffs = dict.findDict(modelType + "Coeffs");
+    if (coeffs)
+    {
+        checkEntries(*coeffs, model->coefficientNames());
+    }
+    return model;
 }

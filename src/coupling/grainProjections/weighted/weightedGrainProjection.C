@@ -4,6 +4,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "weightedGrainProjection.H"
+#include "checkEntries.H"
 
 Foam::weightedGrainProjection::weightedGrainProjection
 (
@@ -16,6 +17,7 @@ Foam::weightedGrainProjection::weightedGrainProjection
 {
     offsets_.append(0);
 
+    checkEntries(coeffs, {"smoothingLength"});
     const scalar smoothingLength = coeffs.get<scalar>("smoothingLength");
     if (!(smoothingLength >= 0) || smoothingLength > GREAT)
     {
