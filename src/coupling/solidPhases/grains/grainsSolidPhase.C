@@ -318,7 +318,6 @@ void Foam::solidPhases::grains::project()
 }
 
 
-
 void Foam::solidPhases::grains::balanceWeight(const fvMesh& mesh)
 {
     if (dry_)
