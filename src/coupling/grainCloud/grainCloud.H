@@ -128,10 +128,12 @@ protected:
 
     grainStepReport report_;
 
-    //- Steps of this run whose coupled outer loop ended unconverged, and
-    //  whose contact solve (any sub-step) did not converge
+    //- Steps of this run whose coupled outer loop ended unconverged, whose
+    //  contact solve (any sub-step) did not converge, and whose sub-steps
+    //  maxSubSteps capped
     label unconvergedOuterLoops_ = 0;
     label unconvergedContactSolves_ = 0;
+    label cappedSubSteps_ = 0;
 
 public:
 
@@ -180,16 +182,18 @@ public:
         {
             return unconvergedContactSolves_;
         }
+        label cappedSubSteps() const { return cappedSubSteps_; }
 
         //- Count a step whose outer loop ended unconverged (grainsSolidPhase,
         //  told by nscdPimpleControl)
         void countUnconvergedOuterLoop() { ++unconvergedOuterLoops_; }
 
-        //- Count the last step's contact solve if it did not converge
-        //  (grainsSolidPhase, once a step)
-        void countContactSolve()
+        //- Count the last step if its contact solve did not converge or
+        //  maxSubSteps capped its sub-steps (grainsSolidPhase, once a step)
+        void countStep()
         {
             unconvergedContactSolves_ += !report_.converged;
+            cappedSubSteps_ += report_.subStepsWanted > 0;
         }
 
 

@@ -44,7 +44,7 @@ void Foam::functionObjects::grainStatistics::writeFileHeader(Ostream& os)
             "centroid_x", "centroid_y", "centroid_z",
             "meanVelocity_x", "meanVelocity_y", "meanVelocity_z",
             "kineticEnergy", "unconvergedOuterLoops",
-            "unconvergedContactSolves"
+            "unconvergedContactSolves", "cappedSubSteps"
         }
     )
     {
@@ -119,7 +119,8 @@ bool Foam::functionObjects::grainStatistics::write()
         }
         os  << tab << s.kineticEnergy
             << tab << cloud().unconvergedOuterLoops()
-            << tab << cloud().unconvergedContactSolves() << endl;
+            << tab << cloud().unconvergedContactSolves()
+            << tab << cloud().cappedSubSteps() << endl;
     }
 
     Log << type() << ' ' << name() << ": " << s.count << " grains, solid "
@@ -127,7 +128,9 @@ bool Foam::functionObjects::grainStatistics::write()
         << ", centroid " << s.centroid << ", mean velocity "
         << s.meanVelocity << ", kinetic energy " << s.kineticEnergy
         << ", unconverged steps: outer loop " << cloud().unconvergedOuterLoops()
-        << ", contact solve " << cloud().unconvergedContactSolves() << endl;
+        << ", contact solve " << cloud().unconvergedContactSolves()
+        << "; steps with sub-steps capped by maxSubSteps "
+        << cloud().cappedSubSteps() << endl;
 
     return true;
 }

@@ -18,14 +18,15 @@ Description
 
         Time  count  solidVolume  mass  centroid_x centroid_y centroid_z
         meanVelocity_x meanVelocity_y meanVelocity_z  kineticEnergy
-        unconvergedOuterLoops  unconvergedContactSolves
+        unconvergedOuterLoops  unconvergedContactSolves  cappedSubSteps
 
     solidVolume [m^3] and mass [kg] are those on the mesh (2D: disk area
     times the mesh depth), centroid [m] and meanVelocity [m/s] are
     mass-weighted, kineticEnergy [J] is translational plus rotational (see
-    grainCloud.H). The last two columns count the steps of the run so far
-    whose coupled outer loop ended unconverged (nscdPimpleControl) and whose
-    contact solve did not converge. Also logs one line a step.
+    grainCloud.H). The last three columns count the steps of the run so far
+    whose coupled outer loop ended unconverged (nscdPimpleControl), whose
+    contact solve did not converge, and whose sub-steps maxSubSteps capped
+    (fewer than maxGrainDisplacement asked for). Also logs one line a step.
 
 Usage
     \verbatim

@@ -550,7 +550,7 @@ void Foam::solidPhases::grains::endStep()
         << " s, contact " << timeContact_
         << " s, coupling " << timeCoupling_ << " s" << endl;
 
-    cloud_->countContactSolve();
+    cloud_->countStep();
 
     if (mesh_.time().writeTime())
     {
