@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Minimal readers for OpenFOAM ASCII files, for the test and validation scripts (no numpy)."""
 
+import os
 import re
 
 _number = r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?"
@@ -117,3 +118,27 @@ def read_patch_scalars(path, patch, entry="value"):
     if len(values) != int(match.group(3)):
         raise ValueError(f"{path}: patch {patch}: expected {match.group(3)} values in {entry}")
     return values
+
+
+def mesh_bounds(case_dir):
+    """(lower corner, upper corner, number of cells) of case_dir/constant/polyMesh (ASCII)."""
+    mesh = os.path.join(case_dir, "constant", "polyMesh")
+    text = open(os.path.join(mesh, "points")).read()
+    text = text[text.index("}", text.index("FoamFile")) + 1:]
+    points = [tuple(float(c) for c in p)
+              for p in re.findall(r"\(([^()\s]+)\s+([^()\s]+)\s+([^()\s]+)\)", text)]
+    lower = tuple(min(p[i] for p in points) for i in range(3))
+    upper = tuple(max(p[i] for p in points) for i in range(3))
+    owner = open(os.path.join(mesh, "owner")).read()
+    return lower, upper, int(re.search(r"nCells:\s*(\d+)", owner).group(1))
+
+
+def time_dirs(case_dir):
+    """The case's time directory names, in time order."""
+    out = []
+    for name in os.listdir(case_dir):
+        try:
+            out.append((float(name), name))
+        except ValueError:
+            pass
+    return [name for _, name in sorted(out)]

@@ -108,7 +108,7 @@ const dimensionedVector meanGradPrgh
     dimAcceleration,
     solid->meanPressureGradient()
 );
-if (solid->active() && mag(meanGradPrgh.value()) > 0)
+if (mag(meanGradPrgh.value()) > 0)
 {
     phiHbyA -= alphaf*rAUf*(meanGradPrgh & mesh.Sf());
 }

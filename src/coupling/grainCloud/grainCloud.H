@@ -148,6 +148,18 @@ public:
     //  dictionary of constant/nscdProperties.
     static autoPtr<grainCloud> New(const fvMesh& mesh, const dictionary& dict);
 
+    //- The entries of the grains dictionary the cloud reads (GrainCloud.H)
+    static wordList entryNames()
+    {
+        return
+        {
+            "cloud", "materials", "contactLaws", "wallMaterial",
+            "patchMaterials", "sievePatches", "contactSolver",
+            "maxGrainDisplacement", "maxSubSteps", "restartCold",
+            "returnFreedMemory"
+        };
+    }
+
 
     // Access
 

@@ -8,8 +8,9 @@ Function
 Description
     Stops the run with a clear error when a linear solve of the fluid
     diverged: a final residual that is not finite, or that grew to more than
-    divergenceFactor times the initial one. OpenFOAM's solvers only report
-    this in the log; the run then goes on with the diverged field until a
+    linearSolveDivergenceFactor times the initial one and above
+    linearSolveDivergenceFloor. OpenFOAM's solvers only report this in the
+    log; the run then goes on with the diverged field until a
     floating-point exception (a momentum solve at a Courant number of a few
     hundred: BiCGStab's residual 1e40, then SIGFPE in the pressure solve).
     A solve that merely ends at maxIter is not judged here.
@@ -38,6 +39,10 @@ namespace Foam
 //- A residual this many times the initial one at the end of a solve: diverged
 constexpr scalar linearSolveDivergenceFactor = 10;
 
+//- Below this normalised residual a growth is the round-off of a solve that
+//  started converged, not a divergence
+constexpr scalar linearSolveDivergenceFloor = 1e-6;
+
 template<class Type>
 void checkLinearSolve
 (
@@ -53,7 +58,10 @@ void checkLinearSolve
         if
         (
             std::isfinite(final)
-         && final <= linearSolveDivergenceFactor*initial
+         && (
+                final <= linearSolveDivergenceFactor*initial
+             || final <= linearSolveDivergenceFloor
+            )
         )
         {
             continue;

@@ -114,13 +114,15 @@ Foam::solidPhases::grains::grains
 {
     // The entries this phase, its cloud, drag model and projection read; the
     // coefficients of models not selected may stay, for switching models
-    wordList validEntries
-    ({
-        "mode", "cloud", "materials", "contactLaws", "wallMaterial",
-        "patchMaterials", "sievePatches", "contactSolver",
-        "maxGrainDisplacement", "maxSubSteps", "drag", "porosity", "alphaMin",
-        "onClip", "meanPressureGradient", "restartCold", "returnFreedMemory"
-    });
+    wordList validEntries(grainCloud::entryNames());
+    validEntries.append
+    (
+        wordList
+        ({
+            "mode", "drag", "porosity", "alphaMin", "onClip",
+            "meanPressureGradient"
+        })
+    );
     for (const word& model : grainDragModel::dictionaryConstructorTablePtr_->sortedToc())
     {
         validEntries.append(model + "Coeffs");

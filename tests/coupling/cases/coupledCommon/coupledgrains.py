@@ -168,14 +168,7 @@ def step_times(log_path):
     return [float(t) for t in re.findall(r"^Time = (%s)\s*$" % NUMBER, open(log_path).read(), re.M)]
 
 
-def time_dirs(case):
-    out = []
-    for name in os.listdir(case):
-        try:
-            out.append((float(name), name))
-        except ValueError:
-            pass
-    return [name for _, name in sorted(out)]
+from foamfield import time_dirs  # noqa: E402,F401  (the tests use it from here)
 
 
 def sphere_volume(d):
