@@ -115,6 +115,27 @@ if (pimple.consistent())
         << " entry 'consistent' or set it to false" << exit(FatalIOError);
 }
 
+// OpenFOAM's Newtonian model aborts with a stack trace on a nu of the wrong
+// dimensions; read here first, that is a FatalIOError naming the entry
+{
+    const IOdictionary transport
+    (
+        IOobject
+        (
+            "transportProperties",
+            runTime.constant(),
+            mesh,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE,
+            false
+        )
+    );
+    if (transport.lookupOrDefault<word>("transportModel", word::null) == "Newtonian")
+    {
+        readDimensionedScalar(transport, "nu", dimViscosity);
+    }
+}
+
 singlePhaseTransportModel laminarTransport(U, phi);
 
 autoPtr<PhaseIncompressibleTurbulenceModel<singlePhaseTransportModel>>

@@ -32,6 +32,9 @@ Description
 #include "PhaseIncompressibleTurbulenceModel.H"
 #include "nscdPimpleControl.H"
 #include "linearSolveGuard.H"
+#include "floatingPointGuard.H"
+#include "viscousNumberGuard.H"
+#include "readDimensionedScalar.H"
 #include "fvOptions.H"
 #include "solidPhase.H"
 #include "faceDrag.H"
@@ -55,10 +58,16 @@ int main(int argc, char *argv[])
     #include "createTime.H"
     #include "createMesh.H"
     #include "createTimeControls.H"
+    scalar maxGrainCo = 0;
+    #include "readGrainTimeControls.H"
     #include "createFields.H"
     #include "initContinuityErrs.H"
     #include "CourantNo.H"
+    #include "grainCourantNo.H"
     #include "setInitialDeltaT.H"
+
+    floatingPointGuard::install(runTime);
+    viscousNumberGuard viscousGuard(mesh);
 
     turbulence->validate();
 
@@ -67,12 +76,19 @@ int main(int argc, char *argv[])
     while (runTime.run())
     {
         #include "readTimeControls.H"
+        #include "readGrainTimeControls.H"
         #include "CourantNo.H"
+        #include "grainCourantNo.H"
         #include "setDeltaT.H"
 
         ++runTime;
 
         Info<< "Time = " << runTime.timeName() << nl << endl;
+        floatingPointGuard::update(runTime, CoNum);
+        if (solid->dependsOnFlow())
+        {
+            viscousGuard.check(laminarTransport.nu()(), pimple.nCorrPIMPLE());
+        }
 
         solid->storeState();
 

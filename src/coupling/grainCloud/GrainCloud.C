@@ -246,7 +246,8 @@ void Foam::GrainCloud<Dim>::readSettings()
             "alertDistance", "skin", "penetrationTolerance",
             "overlapTolerance", "maxProjectionIterations", "acceleration",
             "nesterovBlockContacts", "restartFactor", "quietBlockRevisit",
-            "dormantContacts", "sweepOrder", "reorderInterval"
+            "dormantContacts", "sweepOrder", "reorderInterval",
+            "maxUnconvergedSteps"
         }
     );
     nscd::StepSettings& settings = sys.settings();
@@ -441,6 +442,19 @@ void Foam::GrainCloud<Dim>::readSettings()
             << "Need maxGrainDisplacement > 0 and maxSubSteps >= 1"
             << exit(FatalIOError);
     }
+    // Optional limits on steps that end unconverged or capped; absent: none
+    auto readLimit = [](const dictionary& dict, const word& entry, label& limit)
+    {
+        if (dict.readIfPresent(entry, limit) && limit < 0)
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry '" << entry << "' of " << dict.name()
+                << ": expected a number of steps >= 0, found " << limit
+                << exit(FatalIOError);
+        }
+    };
+    readLimit(solver, "maxUnconvergedSteps", maxUnconvergedContactSolves_);
+    readLimit(dict_, "maxCappedSteps", maxCappedSubSteps_);
     // Off by default: the solver's own fields would be faulted in again
     // after every step (StepSettings::returnFreedMemory)
     settings.returnFreedMemory =
@@ -1097,6 +1111,11 @@ Foam::GrainCloud<Dim>::GrainCloud(const fvMesh& mesh, const dictionary& dict)
     readGrains();
     checkContactLaws();
     readState();
+    checkSpeeds
+    (
+        mesh.time().deltaTValue(),
+        "read from " + cloudDir(mesh.time().timeName())
+    );
     Info<< endl;
 }
 
@@ -1254,7 +1273,62 @@ void Foam::GrainCloud<Dim>::evolve(const scalar deltaT)
         }
     }
 
+    checkSpeeds
+    (
+        deltaT,
+        "after the grain step to time " + mesh_.time().timeName()
+      + " (a blow-up: reduce deltaT, or see the log's Courant numbers)"
+    );
     syncFromEngine();
+}
+
+
+template<int Dim>
+void Foam::GrainCloud<Dim>::checkSpeeds
+(
+    const scalar deltaT,
+    const string& context
+) const
+{
+    const nscd::System<Dim>& sys = engine_->system;
+    const nscd::Grains<Dim>& grains = sys.grains();
+    const std::vector<int>& ids = sys.stableIds();
+    const scalar across = mesh_.bounds().mag();
+    // the largest component and |omega| r bound the speed without squaring it
+    auto largest = [](const auto& v)
+    {
+        scalar m = 0;
+        for (int d = 0; d < v.size(); ++d)
+        {
+            m = std::max(m, std::abs(scalar(v[d])));
+        }
+        return m;
+    };
+    for (label k = 0; k < grains.size(); ++k)
+    {
+        scalar spin = 0;
+        if constexpr (Dim == 2)
+        {
+            spin = std::abs(grains.angularVelocity[k]);
+        }
+        else
+        {
+            spin = largest(grains.angularVelocity[k]);
+        }
+        const scalar speed =
+            std::max(largest(grains.velocity[k]), spin*grains.radius[k]);
+        if (!std::isfinite(speed) || speed*deltaT > across)
+        {
+            FatalErrorInFunction
+                << "Grain " << ids[k] << " of cloud " << name() << ", "
+                << context.c_str() << ": its velocity "
+                << fromEngine<Dim>(grains.velocity[k], 0) << " m/s and spin "
+                << angularFromEngine<Dim>(grains.angularVelocity[k])
+                << " rad/s (surface speed times deltaT) would carry it across"
+                << " the whole mesh (" << across << " m) in less than one"
+                << " time step (deltaT " << deltaT << " s)" << exit(FatalError);
+        }
+    }
 }
 
 

@@ -60,9 +60,16 @@ Description
             overlapTolerance 1e-3;  // > 0, of the smaller radius: more at
                                     // the start is an input error
             maxProjectionIterations 200; // >= 0 passes; 0: no projection
+            maxUnconvergedSteps 0;  // optional >= 0: steps whose solve may end
+                                    // at maxIterations before the run stops
+                                    // with an error; absent: no limit, a
+                                    // warning with the count at the end
         }
         maxGrainDisplacement 0.1;   // per grain sub-step, in smallest radii
         maxSubSteps     100;        // a step that wants more is marked CAPPED
+        maxCappedSteps  0;          // optional >= 0: CAPPED steps before the
+                                    // run stops with an error; absent: no
+                                    // limit, a warning at the end
         restartCold     no;         // optional: yes restarts without nscdState
         returnFreedMemory no;       // optional: yes hands libnscd's freed pages
                                     // back to the OS (less resident memory,
@@ -168,6 +175,12 @@ class GrainCloud
 
         //- Copy libnscd's state to centres_, velocities_ and locate cells
         void syncFromEngine();
+
+        //- FatalError if a grain's velocity (or spin times radius) would
+        //  take it across the whole mesh within deltaT: bad input at the
+        //  start, a blow-up later. Before anything squares such a speed,
+        //  which overflows (1e160 m/s: SIGFPE in the drag).
+        void checkSpeeds(const scalar deltaT, const string& context) const;
 
         //- Cell of point p, walking from seed; -1 if outside the mesh
         label findCell(const point& p, const label seed) const;

@@ -135,13 +135,21 @@ protected:
     label unconvergedContactSolves_ = 0;
     label cappedSubSteps_ = 0;
 
+    //- How many of those steps the run may have before it stops with an
+    //  error (contactSolver/maxUnconvergedSteps, maxCappedSteps; -1: no
+    //  limit, a warning at the end of the run)
+    label maxUnconvergedContactSolves_ = -1;
+    label maxCappedSubSteps_ = -1;
+
 public:
 
     TypeName("grainCloud");
 
     grainCloud(const fvMesh& mesh, const word& cloudName);
 
-    virtual ~grainCloud() = default;
+    //- Warns of unconverged contact solves and capped sub-steps that no
+    //  limit stopped
+    virtual ~grainCloud();
 
     //- The cloud of the case: GrainCloud<2> on a 2D mesh (one cell thick,
     //  empty patches normal to z), GrainCloud<3> otherwise. dict: the grains
@@ -155,8 +163,8 @@ public:
         {
             "cloud", "materials", "contactLaws", "wallMaterial",
             "patchMaterials", "sievePatches", "contactSolver",
-            "maxGrainDisplacement", "maxSubSteps", "restartCold",
-            "returnFreedMemory"
+            "maxGrainDisplacement", "maxSubSteps", "maxCappedSteps",
+            "restartCold", "returnFreedMemory"
         };
     }
 
@@ -201,12 +209,9 @@ public:
         void countUnconvergedOuterLoop() { ++unconvergedOuterLoops_; }
 
         //- Count the last step if its contact solve did not converge or
-        //  maxSubSteps capped its sub-steps (grainsSolidPhase, once a step)
-        void countStep()
-        {
-            unconvergedContactSolves_ += !report_.converged;
-            cappedSubSteps_ += report_.subStepsWanted > 0;
-        }
+        //  maxSubSteps capped its sub-steps (grainsSolidPhase, once a step);
+        //  FatalError past the limits
+        void countStep();
 
 
     // Coupled step

@@ -265,6 +265,21 @@ void sweepContacts(ContactProblem<Dim>& p, const int nSwept, std::vector<SolverB
     }
     return joined;
   };
+  // SolverSettings: the round-off floor of the stopping test, over every contact
+  // (the dormant ones too: a floor, not a measure)
+  double roundOffFloor = 0.0;
+  {
+    constexpr double kRoundOff = 64.0 * std::numeric_limits<double>::epsilon();
+    auto speed = [&](int body, double lever) {
+      if constexpr (Dim == 2) return bodies[body].v.norm() + lever * std::abs(bodies[body].w);
+      else return bodies[body].v.norm() + lever * bodies[body].w.norm();
+    };
+    for (const auto& c : p.contacts) {
+      const double s = kRoundOff * (speed(c.a, c.leverA) + speed(c.b, c.leverB));
+      roundOffFloor += s * s / c.wn;
+    }
+  }
+  const double roundOffFloorPerContact = roundOffFloor / nContacts;
   for (int iter = 1; iter <= maxSweeps; ++iter) {
     double changeNorm = 0.0, impulseNorm = 0.0;
     double largestStatusChange = 0.0;  // weighted change of a contact that opened or closed
@@ -382,10 +397,13 @@ void sweepContacts(ContactProblem<Dim>& p, const int nSwept, std::vector<SolverB
     // the guard (SolverSettings): a contact that opened or closed by more than the
     // tolerance of a typical closed contact's impulse
     const double typicalSize = impulseNorm / std::max(1, closed);
-    const bool statusChanged = largestStatusChange > settings.tolerance * settings.tolerance * typicalSize;
+    const bool statusChanged =
+        largestStatusChange > settings.tolerance * settings.tolerance * typicalSize + roundOffFloorPerContact;
     // dormant contacts join before this sweep's extrapolation, while the bodies are
     // those of the impulses
-    const bool stop = everyBlockSwept && report.residual <= settings.tolerance && !statusChanged;
+    const bool withinTolerance = report.residual <= settings.tolerance ||
+                                 changeNorm <= settings.tolerance * settings.tolerance * impulseNorm + roundOffFloor;
+    const bool stop = everyBlockSwept && withinTolerance && !statusChanged;
     const bool joined = (stop || (iter & (iter - 1)) == 0) && joinDormant();
     if (stop && !joined) {
       report.converged = true;

@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 namespace {
 
@@ -101,4 +102,43 @@ TEST(Convergence, CyclingContactsSettle) {
   }
 }
 
+// A cluster of touching grains flying together at 10 m/s, their velocities apart
+// by round-off (3e-15 m/s), with restitution 1: the impulses the step needs are as
+// small as the rounding of the velocities they change, so the relative stopping
+// test alone stays of order 1 (3D, before the round-off floor of SolverSettings:
+// 10^4 sweeps, residual 1.5e-2, not converged). Converged in a few sweeps, and the
+// cluster keeps its velocity.
+template<int Dim> void checkRoundOffImpulses() {
+  using Vec = nscd::VecT<Dim>;
+  nscd::System<Dim> sys;
+  sys.settings().solver.tolerance = 1e-8;
+  sys.settings().solver.maxIterations = 10000;
+  const int mat = sys.addMaterial(2500.0);
+  sys.setContactLaw(mat, mat, 0.5, 1.0);
+  const double r = 1e-3;
+  Vec common = Vec::Zero();
+  common[0] = 10.0;
+  common[1] = -7.0;
+  std::srand(3);
+  auto noise = [] { return 3e-15 * (2.0 * std::rand() / RAND_MAX - 1.0); };
+  for (int i = 0; i < 2; ++i)
+    for (int j = 0; j < 2; ++j)
+      for (int l = 0; l < (Dim == 3 ? 2 : 1); ++l) {
+        Vec x = Vec::Zero(), v = common;
+        x[0] = (2 * i + 1) * r;
+        x[1] = (2 * j + 1) * r;
+        if constexpr (Dim == 3) x[2] = (2 * l + 1) * r;
+        for (int d = 0; d < Dim; ++d) v[d] += noise();
+        sys.addGrain(x, r, mat, v);
+      }
+  for (int s = 0; s < 5; ++s) {
+    const nscd::StepReport report = sys.step(1e-3);
+    EXPECT_TRUE(report.converged) << "step " << s;
+    EXPECT_LE(report.iterations, 10) << "step " << s;
+  }
+  for (const Vec& v : sys.grains().velocity) EXPECT_LT((v - common).norm(), 1e-13);
+}
+
+TEST(Convergence, RoundOffImpulsesConverge2D) { checkRoundOffImpulses<2>(); }
+TEST(Convergence, RoundOffImpulsesConverge3D) { checkRoundOffImpulses<3>(); }
 }  // namespace

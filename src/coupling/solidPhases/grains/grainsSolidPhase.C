@@ -10,7 +10,9 @@
 #include "zeroGradientFvPatchFields.H"
 #include "faceDrag.H"
 #include "checkEntries.H"
+#include "readDimensionedScalar.H"
 #include "emptyPolyPatch.H"
+#include "OStringStream.H"
 
 #include <cmath>
 
@@ -162,8 +164,8 @@ Foam::solidPhases::grains::grains
                 << " viscosity), found transportModel " << model
                 << exit(FatalIOError);
         }
-        rho_ = dimensionedScalar("rho", dimDensity, transport).value();
-        mu_ = rho_*dimensionedScalar("nu", dimViscosity, transport).value();
+        rho_ = readDimensionedScalar(transport, "rho", dimDensity);
+        mu_ = rho_*readDimensionedScalar(transport, "nu", dimViscosity);
         if (!(rho_ > 0) || !(mu_ > 0))
         {
             FatalIOErrorInFunction(transport)
@@ -201,9 +203,129 @@ Foam::solidPhases::grains::grains
     Kd_.writeOpt() = IOobject::AUTO_WRITE;
 
     project();
-    // The start-of-run porosity is the old time level of the first step
-    alpha_.oldTime() = alpha_;
+    // The old time level of the first step: at a restart, the porosity of
+    // the step before, as written (alpha_0), which a second-order time scheme
+    // (backward) uses; at the start of a run, the porosity itself
+    IOobject written
+    (
+        alpha_.name() + "_0",
+        mesh.time().timeName(),
+        mesh,
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE,
+        false
+    );
+    if (written.typeHeaderOk<volScalarField>(true))
+    {
+        alpha_.oldTime() == volScalarField(written, mesh);
+        // and a level behind it (a copy), as OpenFOAM sets up a field read
+        // with its _0: only then does the first step shift alpha_0 back
+        // instead of overwriting it
+        alpha_.oldTime().oldTime();
+    }
+    else
+    {
+        alpha_.oldTime() = alpha_;
+    }
     checkFields();
+    warnResolution();
+}
+
+
+void Foam::solidPhases::grains::warnResolution() const
+{
+    if (dry_)
+    {
+        return;    // the mesh only carries the walls and the written alpha
+    }
+    // benchmarks/stabilityMap (results.md, sweep resolution): the terminal
+    // velocity of one 1 mm glass bead in water in cubic cells of h grain
+    // diameters, against the isolated grain's; 3 d and more: within 2 %
+    const scalar resolvedCellSize = 3;
+    struct measured { scalar cellSize, centre, divided; };
+    const measured map[] =
+    {
+        {0.5, -0.280, -0.162}, {1, -0.104, -0.114}, {1.5, -0.120, -0.072},
+        {2, -0.052, -0.024}
+    };
+
+    const grainCloud& cloud = cloud_();
+    label below = 0;
+    scalar smallest = GREAT;
+    forAll(cloud.cells(), i)
+    {
+        const label celli = cloud.cells()[i];
+        if (celli < 0)
+        {
+            continue;
+        }
+        const scalar ratio = cellSize(celli)/(2*cloud.radii()[i]);
+        smallest = min(smallest, ratio);
+        below += ratio < (1 - 1e-9)*resolvedCellSize;  // 3 d cells, to rounding
+    }
+    reduce(below, sumOp<label>());
+    reduce(smallest, minOp<scalar>());
+    if (below == 0)
+    {
+        return;
+    }
+    const word& porosity = projection_->type();
+    OStringStream measuredText;
+    for (const measured& m : map)
+    {
+        if (porosity == "centre" || porosity == "divided")
+        {
+            measuredText
+                << (&m == map ? "" : ", ")
+                << 100*(porosity == "centre" ? m.centre : m.divided) << " % at "
+                << m.cellSize << " d";
+        }
+    }
+    WarningInFunction
+        << below << " of " << returnReduce(cloud.size(), sumOp<label>())
+        << " grains are in cells smaller than " << resolvedCellSize
+        << " grain diameters, the smallest " << smallest << " grain diameters"
+        << nl << "    (cell size: the cube root of the cell volume; 2D: the"
+        << " square root of its area). The drag closures assume cells larger"
+        << " than the grains: for one grain settling in water the stability"
+        << " map (benchmarks/stabilityMap/results.md) measured the terminal"
+        << " velocity "
+        << (
+               measuredText.str().empty()
+             ? "with porosity centre and divided only, not " + porosity
+             : "off by " + measuredText.str() + " with porosity " + porosity
+           ).c_str()
+        << "; cells of " << resolvedCellSize << " d and more keep it within"
+        << " 2 %" << endl;
+}
+
+
+Foam::scalar Foam::solidPhases::grains::cellSize(const label celli) const
+{
+    // a 2D mesh is one cell thick: its cells' size is in the x-y plane
+    if (cloud_->dimension() == 2)
+    {
+        return std::sqrt(mesh_.V()[celli]/mesh_.bounds().span().z());
+    }
+    return std::cbrt(mesh_.V()[celli]);
+}
+
+
+Foam::scalar Foam::solidPhases::grains::courantNumber() const
+{
+    const grainCloud& cloud = cloud_();
+    const scalar deltaT = mesh_.time().deltaTValue();
+    scalar courant = 0;
+    forAll(cloud.cells(), i)
+    {
+        const label celli = cloud.cells()[i];
+        if (celli >= 0)
+        {
+            courant =
+                max(courant, mag(cloud.velocities()[i])*deltaT/cellSize(celli));
+        }
+    }
+    return returnReduce(courant, maxOp<scalar>());
 }
 
 

@@ -210,6 +210,15 @@ private:
     //- alpha, Us, Kd, UsDrag from the cloud
     void project();
 
+    //- A cell's edge length: the cube root of its volume (2D: the square
+    //  root of its area)
+    scalar cellSize(const label celli) const;
+
+    //- A warning at start when grains are in cells smaller than
+    //  resolvedCellSize grain diameters, with what the stability map
+    //  measured at that ratio
+    void warnResolution() const;
+
     static scalar seconds(const clock::time_point& since);
 
 public:
@@ -234,6 +243,8 @@ public:
     virtual const volVectorField& UsDrag() const { return UsDrag_; }
 
     const grainCloud& cloud() const { return cloud_(); }
+
+    virtual scalar courantNumber() const;
 
     virtual void storeState();
 

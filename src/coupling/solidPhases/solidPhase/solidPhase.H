@@ -130,6 +130,12 @@ public:
         //  loop iterates them with it (grains in a fluid)
         virtual bool dependsOnFlow() const { return false; }
 
+        //- The largest distance the solid moves in one time step, in sizes
+        //  of the cells it is in (grains: |u| deltaT / cell size at the
+        //  step's start), for adjustTimeStep's maxGrainCo; 0 for a solid at
+        //  rest
+        virtual scalar courantNumber() const { return 0; }
+
         //- Called once per time step, after the time increment: remember
         //  the state at the old time level
         virtual void storeState() {}

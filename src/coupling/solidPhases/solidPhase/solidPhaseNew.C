@@ -4,6 +4,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "solidPhase.H"
+#include "checkEntries.H"
 
 Foam::autoPtr<Foam::solidPhase> Foam::solidPhase::New(const fvMesh& mesh)
 {
@@ -36,6 +37,15 @@ Foam::autoPtr<Foam::solidPhase> Foam::solidPhase::New(const fvMesh& mesh)
             *dictionaryConstructorTablePtr_
         ) << exit(FatalIOError);
     }
+
+    // the selector and, as OpenFOAM's model dictionaries allow, the
+    // coefficients of any solid phase (those of the unselected ones unused)
+    wordList valid(1, word("solidPhase"));
+    for (const word& type : dictionaryConstructorTablePtr_->sortedToc())
+    {
+        valid.append(type + "Coeffs");
+    }
+    checkEntries(properties, valid);
 
     return autoPtr<solidPhase>(cstrIter()(mesh, properties));
 }

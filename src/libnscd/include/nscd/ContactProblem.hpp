@@ -30,6 +30,13 @@ struct SolverSettings {
   // impulses are not unique and redundant contacts flicker between 0 and
   // impulses 1e-20 of the others; such a flicker once held a converged solve
   // (residual 5e-17) at the sweep cap.
+  // Round-off floor: both tests also accept a change within what rounding the
+  // velocities leaves, sum_c (k eps s_c)^2 / wn_c with s_c the speed of the
+  // contact's two bodies (centre plus lever times spin) at the start of the solve
+  // and k eps = 64 machine epsilons. Why: where the impulses are as small as the
+  // round-off of the velocities they act on (grains moving together, an impact
+  // just resolved) the relative measure stays of order 1 and the solve would run
+  // to the cap (a fast cluster with restitution 1: 10^4 sweeps, residual 1.5e-2).
   double tolerance = 1e-10;
   int maxIterations = 10000;
   double relaxation = 1.0;  // omega in (0, 2): P <- omega P_local + (1 - omega) P_old
