@@ -62,12 +62,13 @@ int main(int argc, char *argv[])
     #include "readGrainTimeControls.H"
     #include "createFields.H"
     #include "initContinuityErrs.H"
+    viscousNumberGuard viscousGuard(mesh);
     #include "CourantNo.H"
     #include "grainCourantNo.H"
+    #include "viscousNumber.H"
     #include "setInitialDeltaT.H"
 
     floatingPointGuard::install(runTime);
-    viscousNumberGuard viscousGuard(mesh);
 
     turbulence->validate();
 
@@ -79,6 +80,7 @@ int main(int argc, char *argv[])
         #include "readGrainTimeControls.H"
         #include "CourantNo.H"
         #include "grainCourantNo.H"
+        #include "viscousNumber.H"
         #include "setDeltaT.H"
 
         ++runTime;

@@ -32,16 +32,35 @@ Foam::viscousNumberGuard::viscousNumberGuard(const fvMesh& mesh)
 }
 
 
+Foam::scalar Foam::viscousNumberGuard::limit
+(
+    const label nOuterCorrectors
+) const
+{
+    const dictionary& controls = mesh_.time().controlDict();
+    const scalar limit = controls.getOrDefault<scalar>
+    (
+        "maxViscousNumber",
+        nOuterCorrectors < 2 ? 30 : 100
+    );
+    if (!(limit > 0))
+    {
+        FatalIOErrorInFunction(controls)
+            << "Entry 'maxViscousNumber' of " << controls.name()
+            << ": expected a number > 0, found " << limit << exit(FatalIOError);
+    }
+    return limit;
+}
+
+
 Foam::scalar Foam::viscousNumberGuard::viscousNumber
 (
     const volScalarField& nu
 ) const
 {
-    return returnReduce
-    (
-        mesh_.time().deltaTValue()*gMax(nu.primitiveField()*inverseSizeSquared_),
-        maxOp<scalar>()
-    );
+    return
+        mesh_.time().deltaTValue()
+       *gMax(nu.primitiveField()*inverseSizeSquared_);
 }
 
 
@@ -49,31 +68,27 @@ void Foam::viscousNumberGuard::check
 (
     const volScalarField& nu,
     const label nOuterCorrectors
-)
+) const
 {
-    const scalar accurate = nOuterCorrectors < 2 ? 10 : 100;
-    const scalar unstable = nOuterCorrectors < 2 ? 100 : 1000;
-    // the margin: a deltaT written to 6 digits for a number of exactly 10
+    const scalar allowed = limit(nOuterCorrectors);
     const scalar number = viscousNumber(nu);
-    const bool inaccurate = number > (1 + 1e-4)*accurate && !warnedInaccurate_;
-    const bool unstableStep = number >= unstable && !warnedUnstable_;
-    if (!inaccurate && !unstableStep)
+    // the margin: a deltaT written to 6 digits for a number at the limit
+    if (number <= (1 + 1e-4)*allowed)
     {
         return;
     }
-    warnedInaccurate_ = true;
-    warnedUnstable_ = warnedUnstable_ || unstableStep;
-    WarningInFunction
+    FatalErrorInFunction
         << "The viscous number nu deltaT/h^2 of the step to time "
         << mesh_.time().timeName() << " is " << number << " (deltaT "
         << mesh_.time().deltaTValue() << " s, nOuterCorrectors "
-        << nOuterCorrectors << "): above " << accurate << ", where the"
-        << " stability map (benchmarks/stabilityMap/results.md) found a"
-        << " settling suspension accurate with "
-        << (nOuterCorrectors < 2 ? "1 outer corrector" : "2 outer correctors")
-        << (number >= unstable ? "; at this number it was unstable" : "")
-        << ". Reduce deltaT in " << mesh_.time().controlDict().name()
-        << " or take more outer correctors" << endl;
+        << nOuterCorrectors << "), above maxViscousNumber " << allowed
+        << ": the stability map (benchmarks/stabilityMap) found the coupling"
+        << " of grains and fluid inaccurate, then unstable, above 30 with one"
+        << " outer corrector and 100 with more, the runs ending normally."
+        << " Reduce deltaT, use adjustTimeStep (which keeps the limit) or more"
+        << " outer correctors, or, for a case known to be stable, raise"
+        << " maxViscousNumber in " << mesh_.time().controlDict().name()
+        << exit(FatalError);
 }
 
 

@@ -6,15 +6,24 @@ Class
     Foam::viscousNumberGuard
 
 Description
-    A warning when the viscous number of a coupled step, nu deltaT / h^2 (h
-    the cell's edge, the largest over the cells), exceeds what the stability
-    map found accurate for a suspension (benchmarks/stabilityMap, sweep
-    viscous: glass grains settling in glycerol at solid fraction 0.1): up to
-    10 with one outer corrector and 100 with two or more; at 100 and 1000
-    respectively the settling velocity came out 71 % low and 230 % high, the
-    run ending normally. Stokes-regime flows invite such steps, and a plain
-    pimpleFoam case of the same fluid is not limited by them. Once per run
-    for each of the two levels (above the accurate, above the unstable).
+    The limit on the viscous number of a coupled step, nu deltaT / h^2 (h a
+    cell's edge; the largest over the cells), where the staggered fluid-grain
+    coupling goes unstable. The stability map (benchmarks/stabilityMap, sweeps
+    viscous and swarmTimeStep) found, with one outer corrector, a settling
+    suspension accurate up to 30 and 71 % off at 100, and the 2D swarm
+    accurate at 28 and 11 times too fast at 57, both runs ending normally;
+    with two or more correctors the suspension was accurate up to 100 and
+    unstable at 300. A plain pimpleFoam case of the same fluid is not limited
+    by this number; Stokes-regime grain flows invite such steps.
+
+    system/controlDict:
+
+        maxViscousNumber 30;    // optional; absent: 30 with one outer
+                                // corrector, 100 with more
+
+    With adjustTimeStep the step is kept at or below it (setDeltaT.H);
+    without, a step above it stops the run with an error that says what to
+    change.
 
 SourceFiles
     viscousNumberGuard.C
@@ -36,20 +45,19 @@ class viscousNumberGuard
     //- Each cell's 1/h^2
     scalarField inverseSizeSquared_;
 
-    //- Warned above the accurate limit, above the unstable one
-    bool warnedInaccurate_ = false;
-    bool warnedUnstable_ = false;
-
 public:
 
     explicit viscousNumberGuard(const fvMesh& mesh);
 
-    //- The largest nu deltaT / h^2 of the step
+    //- maxViscousNumber of system/controlDict, or the map's accurate
+    //  limit for nOuterCorrectors
+    scalar limit(const label nOuterCorrectors) const;
+
+    //- The largest nu deltaT / h^2 at the current deltaT
     scalar viscousNumber(const volScalarField& nu) const;
 
-    //- Warn if the step's viscous number is above the map's limits for
-    //  nOuterCorrectors
-    void check(const volScalarField& nu, const label nOuterCorrectors);
+    //- FatalError if the step's viscous number is above the limit
+    void check(const volScalarField& nu, const label nOuterCorrectors) const;
 };
 
 } // End namespace Foam
