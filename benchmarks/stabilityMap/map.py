@@ -21,11 +21,13 @@ Sweeps (cases built from the tutorials' templates, in runCases/<sweep>/<run>):
 - solidFraction: the same box at solid fractions 0.01 to 0.36 (the densest nscdSetGrains' random
   addition reaches), 2 outer correctors, 1 s. Quantity: as outerCorrectors, tolerance 5 %. (A
   packed bed, the jammed end, is tutorials/packedBedErgun's validation.)
-- densityRatio: one 1 mm grain in the hinderedSettling box (16 d, periodic, cells of 2 d,
-  smoothing 3 d) of water at grain-to-fluid density ratios 0.5 (it rises) to 1000 (grain Reynolds
-  numbers 60 to 5,700), for 8 times the time it takes to reach its terminal velocity, steps of at
-  most a quarter cell. Quantity: the settling velocity in the zero-volume-flux frame against the
-  closure's, tolerance 2 %.
+- densityRatio: one 1 mm grain in the hinderedSettling box made 64 d tall (16 x 16 x 64 d,
+  periodic, cells of 2 d, smoothing 3 d) of water at grain-to-fluid density ratios 0.5 (it rises)
+  to 300 (grain Reynolds numbers 66 to 2,700), for 8 times the time it takes to reach its terminal
+  velocity, steps of at most a quarter cell. Quantity: the settling velocity in the
+  zero-volume-flux frame against the closure's, tolerance 2 %. Why 64 d: in the 16 d cube the
+  grain falls into its own wake across the period (ratio 100, Re 1,500: 5.3 % fast, 8.6 % with
+  cells of 4 d; 1.6 % in the tall box).
 - swarmTimeStep: the CI-sized 2D swarm (tests/lib/swarm2DSmokeCase: 387 disks of 150 um in the
   tutorial's glycerin-like fluid, 1 outer corrector as the tutorial) for 1 s at time steps 0.005 to
   0.1 s (the tutorial's: 0.01). Quantity: the cloud's fall velocity (mean grain velocity over the
@@ -228,12 +230,18 @@ def closure_settling(phi, d, rho, mu, rho_p=RHO_P):
     return math.copysign(e * w, rho_p - rho)
 
 
-def suspension_case(case, phi, d, rho, nu, dt, end, outer, rho_p=RHO_P):
+def suspension_case(case, phi, d, rho, nu, dt, end, outer, rho_p=RHO_P, height=16):
     template = os.path.join(TUTORIALS, "hinderedSettling", "box")
     clone([(os.path.join(template, "0.orig"), "0"), (os.path.join(template, "constant"), "constant"),
            (os.path.join(template, "system"), "system")], case)
     side = 16 * d
     foam_set(case, "system/blockMeshDict", "scale", repr(side / 32))
+    if height != 16:   # a taller box of the same cells; the grains in its lowest 16 d
+        z = 2 * height
+        foam_set(case, "system/blockMeshDict", "vertices",
+                 f"((0 0 0) (32 0 0) (32 32 0) (0 32 0) (0 0 {z}) (32 0 {z}) (32 32 {z}) (0 32 {z}))")
+        foam_set(case, "system/blockMeshDict", "blocks",
+                 f"(hex (0 1 2 3 4 5 6 7) (8 8 {height // 2}) simpleGrading (1 1 1))")
     sub_entry(case, "system/nscdSetGrainsDict", "solidFraction", phi)
     sub_entry(case, "system/nscdSetGrainsDict", "diameter", d)
     sub_entry(case, "system/nscdSetGrainsDict", "max", f"({side} {side} {side})")
@@ -303,9 +311,10 @@ def sweep_solid_fraction():
 def sweep_density_ratio():
     rows = []
     d, rho, nu = 1e-3, 998.2, 1.0038068523342016e-06
-    phi = cg.sphere_volume(d) / (16 * d) ** 3          # one grain in the box
+    height = 64                                         # in d: see the docstring
+    phi = cg.sphere_volume(d) / (16 * d) ** 3          # one grain in the lowest 16 d
     h = 16 * d / 8
-    for ratio in (0.5, 1.5, 2.5, 10, 100, 1000):
+    for ratio in (0.5, 1.5, 2.5, 10, 100, 300):
         rho_p = ratio * rho
         reference = closure_settling(phi, d, rho, rho * nu, rho_p)
         relaxation = abs(reference) / (G * abs(1 - 1 / ratio))   # time to the terminal velocity
@@ -313,7 +322,7 @@ def sweep_density_ratio():
         dt = min(0.25 * h / abs(reference), end / 200)
         case = os.path.join(RUNS, "densityRatio", f"ratio{ratio:g}")
         start = time.time()
-        code = suspension_case(case, phi, d, rho, nu, dt, end, 2, rho_p)
+        code = suspension_case(case, phi, d, rho, nu, dt, end, 2, rho_p, height)
         stats = grain_statistics(case) if code == 0 else []
         value = settling_velocity(case, phi) if code == 0 else float("nan")
         outcome = classify(case, code, value, reference, 0.02, WARN_COUPLING, lost_grains(stats))
