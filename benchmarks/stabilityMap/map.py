@@ -274,38 +274,34 @@ def settling_velocity(case, phi):
     return sum(values) / len(values) if values else float("nan")
 
 
+def suspension_row(sweep, name, label, phi, d, rho, nu, dt, end, outer, reference, tolerance, **box):
+    """Run one suspension case (suspension_case; box: rho_p, height) and classify its settling
+    velocity against the reference: the sweep's table row."""
+    case = os.path.join(RUNS, sweep, name)
+    start = time.time()
+    code = suspension_case(case, phi, d, rho, nu, dt, end, outer, **box)
+    stats = grain_statistics(case) if code == 0 else []
+    value = settling_velocity(case, phi) if code == 0 else float("nan")
+    outcome = classify(case, code, value, reference, tolerance, WARN_COUPLING, lost_grains(stats))
+    row = (label, f"{value:.4g} m/s", f"{reference:.4g} m/s", f"{100 * tolerance:g} %") + outcome[:3] \
+        + (f"{time.time() - start:.0f} s",)
+    print(sweep, row, flush=True)
+    return row
+
+
 def sweep_outer_correctors():
-    rows = []
     phi, d, rho, nu = 0.2, 2e-4, 1261.0, 1.5860428231562253e-05
     reference = closure_settling(phi, d, rho, rho * nu)
-    for outer in (1, 2, 3, 5, 10):
-        case = os.path.join(RUNS, "outerCorrectors", f"outer{outer}")
-        start = time.time()
-        code = suspension_case(case, phi, d, rho, nu, 1e-2, 0.5, outer)
-        stats = grain_statistics(case) if code == 0 else []
-        value = settling_velocity(case, phi) if code == 0 else float("nan")
-        outcome = classify(case, code, value, reference, 0.05, WARN_COUPLING, lost_grains(stats))
-        rows.append((f"nOuterCorrectors {outer}", f"{value:.4g} m/s", f"{reference:.4g} m/s", "5 %")
-                    + outcome[:3] + (f"{time.time() - start:.0f} s",))
-        print("outerCorrectors", rows[-1], flush=True)
-    return rows
+    return [suspension_row("outerCorrectors", f"outer{outer}", f"nOuterCorrectors {outer}", phi, d, rho, nu,
+                           1e-2, 0.5, outer, reference, 0.05)
+            for outer in (1, 2, 3, 5, 10)]
 
 
 def sweep_solid_fraction():
-    rows = []
     d, rho, nu = 2e-4, 1261.0, 1.5860428231562253e-05
-    for phi in (0.01, 0.05, 0.1, 0.2, 0.3, 0.36):
-        reference = closure_settling(phi, d, rho, rho * nu)
-        case = os.path.join(RUNS, "solidFraction", f"phi{phi:g}")
-        start = time.time()
-        code = suspension_case(case, phi, d, rho, nu, 1e-2, 1.0, 2)
-        stats = grain_statistics(case) if code == 0 else []
-        value = settling_velocity(case, phi) if code == 0 else float("nan")
-        outcome = classify(case, code, value, reference, 0.05, WARN_COUPLING, lost_grains(stats))
-        rows.append((f"solid fraction {phi:g}", f"{value:.4g} m/s", f"{reference:.4g} m/s", "5 %")
-                    + outcome[:3] + (f"{time.time() - start:.0f} s",))
-        print("solidFraction", rows[-1], flush=True)
-    return rows
+    return [suspension_row("solidFraction", f"phi{phi:g}", f"solid fraction {phi:g}", phi, d, rho, nu, 1e-2,
+                           1.0, 2, closure_settling(phi, d, rho, rho * nu), 0.05)
+            for phi in (0.01, 0.05, 0.1, 0.2, 0.3, 0.36)]
 
 
 def sweep_density_ratio():
@@ -320,16 +316,9 @@ def sweep_density_ratio():
         relaxation = abs(reference) / (G * abs(1 - 1 / ratio))   # time to the terminal velocity
         end = 8 * relaxation
         dt = min(0.25 * h / abs(reference), end / 200)
-        case = os.path.join(RUNS, "densityRatio", f"ratio{ratio:g}")
-        start = time.time()
-        code = suspension_case(case, phi, d, rho, nu, dt, end, 2, rho_p, height)
-        stats = grain_statistics(case) if code == 0 else []
-        value = settling_velocity(case, phi) if code == 0 else float("nan")
-        outcome = classify(case, code, value, reference, 0.02, WARN_COUPLING, lost_grains(stats))
-        rows.append((f"rho_p/rho_f {ratio:g} (Re {rho * abs(reference) * d / (rho * nu):.3g})",
-                     f"{value:.4g} m/s", f"{reference:.4g} m/s", "2 %") + outcome[:3]
-                    + (f"{time.time() - start:.0f} s",))
-        print("densityRatio", rows[-1], flush=True)
+        rows.append(suspension_row("densityRatio", f"ratio{ratio:g}",
+                                   f"rho_p/rho_f {ratio:g} (Re {abs(reference) * d / nu:.3g})", phi, d, rho,
+                                   nu, dt, end, 2, reference, 0.02, rho_p=rho_p, height=height))
     return rows
 
 
@@ -341,15 +330,9 @@ def sweep_viscous():
     for outer in (1, 2):
         for number in (1, 3, 10, 30, 100, 300, 1000):
             dt = number * h * h / nu
-            case = os.path.join(RUNS, "viscous", f"nu{number}_outer{outer}")
-            start = time.time()
-            code = suspension_case(case, phi, d, rho, nu, dt, 40 * dt, outer)
-            stats = grain_statistics(case) if code == 0 else []
-            value = settling_velocity(case, phi) if code == 0 else float("nan")
-            outcome = classify(case, code, value, reference, 0.05, WARN_COUPLING, lost_grains(stats))
-            rows.append((f"nu dt/h^2 {number}, nOuterCorrectors {outer}", f"{value:.4g} m/s",
-                         f"{reference:.4g} m/s", "5 %") + outcome[:3] + (f"{time.time() - start:.0f} s",))
-            print("viscous", rows[-1], flush=True)
+            rows.append(suspension_row("viscous", f"nu{number}_outer{outer}",
+                                       f"nu dt/h^2 {number}, nOuterCorrectors {outer}", phi, d, rho, nu, dt,
+                                       40 * dt, outer, reference, 0.05))
     return rows
 
 
@@ -431,7 +414,6 @@ def plot(tables, path):
     fig, axes = plt.subplots(len(tables), 1, figsize=(10, 1.0 + 0.32 * sum(len(r) for r in tables.values())),
                              squeeze=False)
     for ax, (name, rows) in zip(axes[:, 0], tables.items()):
-        labels = [r[0] for r in rows]
         ax.barh(range(len(rows)), [1] * len(rows), color=[colours[r[4]] for r in rows])
         for k, r in enumerate(rows):
             ax.text(0.01, k, f"{r[0]}: {r[4]}{' (warned)' if r[5] else ''}  {r[6]}", va="center",
@@ -440,7 +422,6 @@ def plot(tables, path):
         ax.set_xticks([])
         ax.set_title(SWEEPS[name][0], fontsize=9)
         ax.invert_yaxis()
-        del labels
     fig.tight_layout()
     fig.savefig(path, dpi=110)
 

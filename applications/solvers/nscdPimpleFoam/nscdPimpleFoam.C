@@ -89,7 +89,11 @@ int main(int argc, char *argv[])
         floatingPointGuard::update(runTime, CoNum);
         if (solid->dependsOnFlow())
         {
-            viscousGuard.check(laminarTransport.nu()(), pimple.nCorrPIMPLE());
+            viscousGuard.check
+            (
+                nuOverH2*runTime.deltaTValue(),
+                pimple.nCorrPIMPLE()
+            );
         }
 
         solid->storeState();

@@ -311,9 +311,10 @@ void Foam::GrainCloud<Dim>::readSettings()
     // (SolverSettings, StepSettings); a required one, when absent, is fatal
     // (the dictionary's own message); a value outside the valid range is fatal
     enum class Presence { required, optional };
-    auto readNumber =
-        [&solver]
+    auto readNumberIn =
+        []
         (
+            const dictionary& dict,
             const word& entry,
             const char* meaning,
             auto& setting,
@@ -321,23 +322,25 @@ void Foam::GrainCloud<Dim>::readSettings()
             const Presence presence = Presence::optional
         )
     {
-        if (presence == Presence::optional && !solver.found(entry))
+        if (presence == Presence::optional && !dict.found(entry))
         {
             return;
         }
         using Number = std::decay_t<decltype(setting)>;
         using Read =
             std::conditional_t<std::is_integral<Number>::value, label, scalar>;
-        const Read value = solver.get<Read>(entry);
+        const Read value = dict.get<Read>(entry);
         if (!valid(value))
         {
             // Foam::name: as written (0.3), not at the stream's 17 digits
-            FatalIOErrorInFunction(solver)
+            FatalIOErrorInFunction(dict)
                 << "Entry '" << entry << "': expected " << meaning
                 << ", found " << Foam::name(value) << exit(FatalIOError);
         }
         setting = Number(value);
     };
+    // the contact solver's numbers
+    auto readNumber = [&](auto&&... args) { readNumberIn(solver, args...); };
     const auto atLeastZero = [](const label value) { return value >= 0; };
     const auto positive =
         [](const scalar value) { return value > 0 && std::isfinite(value); };
@@ -443,18 +446,16 @@ void Foam::GrainCloud<Dim>::readSettings()
             << exit(FatalIOError);
     }
     // Optional limits on steps that end unconverged or capped; absent: none
-    auto readLimit = [](const dictionary& dict, const word& entry, label& limit)
-    {
-        if (dict.readIfPresent(entry, limit) && limit < 0)
-        {
-            FatalIOErrorInFunction(dict)
-                << "Entry '" << entry << "' of " << dict.name()
-                << ": expected a number of steps >= 0, found " << limit
-                << exit(FatalIOError);
-        }
-    };
-    readLimit(solver, "maxUnconvergedSteps", maxUnconvergedContactSolves_);
-    readLimit(dict_, "maxCappedSteps", maxCappedSubSteps_);
+    readNumber
+    (
+        "maxUnconvergedSteps", "a number of steps >= 0",
+        maxUnconvergedContactSolves_, atLeastZero
+    );
+    readNumberIn
+    (
+        dict_, "maxCappedSteps", "a number of steps >= 0", maxCappedSubSteps_,
+        atLeastZero
+    );
     // Off by default: the solver's own fields would be faulted in again
     // after every step (StepSettings::returnFreedMemory)
     settings.returnFreedMemory =
@@ -1295,15 +1296,6 @@ void Foam::GrainCloud<Dim>::checkSpeeds
     const std::vector<int>& ids = sys.stableIds();
     const scalar across = mesh_.bounds().mag();
     // the largest component and |omega| r bound the speed without squaring it
-    auto largest = [](const auto& v)
-    {
-        scalar m = 0;
-        for (int d = 0; d < v.size(); ++d)
-        {
-            m = std::max(m, std::abs(scalar(v[d])));
-        }
-        return m;
-    };
     for (label k = 0; k < grains.size(); ++k)
     {
         scalar spin = 0;
@@ -1313,10 +1305,13 @@ void Foam::GrainCloud<Dim>::checkSpeeds
         }
         else
         {
-            spin = largest(grains.angularVelocity[k]);
+            spin = grains.angularVelocity[k].template lpNorm<Eigen::Infinity>();
         }
-        const scalar speed =
-            std::max(largest(grains.velocity[k]), spin*grains.radius[k]);
+        const scalar speed = std::max
+        (
+            grains.velocity[k].template lpNorm<Eigen::Infinity>(),
+            spin*grains.radius[k]
+        );
         if (!std::isfinite(speed) || speed*deltaT > across)
         {
             FatalErrorInFunction

@@ -4,32 +4,21 @@
 \*---------------------------------------------------------------------------*/
 
 #include "viscousNumberGuard.H"
-#include "fvMesh.H"
+#include "cellEdgeLengths.H"
+
+namespace
+{
+    // The map's accurate limits, one outer corrector and more (the header)
+    constexpr Foam::scalar accurateWithOneCorrector = 30;
+    constexpr Foam::scalar accurateWithMore = 100;
+}
+
 
 Foam::viscousNumberGuard::viscousNumberGuard(const fvMesh& mesh)
 :
     mesh_(mesh),
-    inverseSizeSquared_(mesh.nCells())
-{
-    // the edge of a cell: of its volume in 3D, of its area in a 2D mesh (one
-    // cell thick along the empty direction)
-    scalar thickness = 1;
-    const Vector<label>& directions = mesh.geometricD();
-    for (direction d = 0; d < vector::nComponents; ++d)
-    {
-        if (directions[d] < 0)
-        {
-            thickness *= mesh.bounds().span()[d];
-        }
-    }
-    const label dimensions = mesh.nGeometricD();
-    forAll(inverseSizeSquared_, celli)
-    {
-        const scalar h =
-            Foam::pow(mesh.V()[celli]/thickness, 1.0/scalar(dimensions));
-        inverseSizeSquared_[celli] = 1/(h*h);
-    }
-}
+    inverseSizeSquared_(1/sqr(cellEdgeLengths(mesh)))
+{}
 
 
 Foam::scalar Foam::viscousNumberGuard::limit
@@ -41,7 +30,7 @@ Foam::scalar Foam::viscousNumberGuard::limit
     const scalar limit = controls.getOrDefault<scalar>
     (
         "maxViscousNumber",
-        nOuterCorrectors < 2 ? 30 : 100
+        nOuterCorrectors < 2 ? accurateWithOneCorrector : accurateWithMore
     );
     if (!(limit > 0))
     {
@@ -53,25 +42,22 @@ Foam::scalar Foam::viscousNumberGuard::limit
 }
 
 
-Foam::scalar Foam::viscousNumberGuard::viscousNumber
+Foam::scalar Foam::viscousNumberGuard::largestNuOverH2
 (
     const volScalarField& nu
 ) const
 {
-    return
-        mesh_.time().deltaTValue()
-       *gMax(nu.primitiveField()*inverseSizeSquared_);
+    return gMax(nu.primitiveField()*inverseSizeSquared_);
 }
 
 
 void Foam::viscousNumberGuard::check
 (
-    const volScalarField& nu,
+    const scalar number,
     const label nOuterCorrectors
 ) const
 {
     const scalar allowed = limit(nOuterCorrectors);
-    const scalar number = viscousNumber(nu);
     // the margin: a deltaT written to 6 digits for a number at the limit
     if (number <= (1 + 1e-4)*allowed)
     {
@@ -83,8 +69,9 @@ void Foam::viscousNumberGuard::check
         << mesh_.time().deltaTValue() << " s, nOuterCorrectors "
         << nOuterCorrectors << "), above maxViscousNumber " << allowed
         << ": the stability map (benchmarks/stabilityMap) found the coupling"
-        << " of grains and fluid inaccurate, then unstable, above 30 with one"
-        << " outer corrector and 100 with more, the runs ending normally."
+        << " of grains and fluid inaccurate, then unstable, above "
+        << accurateWithOneCorrector << " with one outer corrector and "
+        << accurateWithMore << " with more, the runs ending normally."
         << " Reduce deltaT, use adjustTimeStep (which keeps the limit) or more"
         << " outer correctors, or, for a case known to be stable, raise"
         << " maxViscousNumber in " << mesh_.time().controlDict().name()

@@ -53,11 +53,11 @@ public:
     //  limit for nOuterCorrectors
     scalar limit(const label nOuterCorrectors) const;
 
-    //- The largest nu deltaT / h^2 at the current deltaT
-    scalar viscousNumber(const volScalarField& nu) const;
+    //- The largest nu / h^2 over the cells: times deltaT, the viscous number
+    scalar largestNuOverH2(const volScalarField& nu) const;
 
     //- FatalError if the step's viscous number is above the limit
-    void check(const volScalarField& nu, const label nOuterCorrectors) const;
+    void check(const scalar viscousNumber, const label nOuterCorrectors) const;
 };
 
 } // End namespace Foam

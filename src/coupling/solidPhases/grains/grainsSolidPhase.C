@@ -13,6 +13,7 @@
 #include "readDimensionedScalar.H"
 #include "emptyPolyPatch.H"
 #include "OStringStream.H"
+#include "cellEdgeLengths.H"
 
 #include <cmath>
 
@@ -228,6 +229,7 @@ Foam::solidPhases::grains::grains
         alpha_.oldTime() = alpha_;
     }
     checkFields();
+    cellSizes_ = cellEdgeLengths(mesh);
     warnResolution();
 }
 
@@ -243,7 +245,7 @@ void Foam::solidPhases::grains::warnResolution() const
     // diameters, against the isolated grain's; 3 d and more: within 2 %
     const scalar resolvedCellSize = 3;
     struct measured { scalar cellSize, centre, divided; };
-    const measured map[] =
+    const measured measuredErrors[] =
     {
         {0.5, -0.280, -0.162}, {1, -0.104, -0.114}, {1.5, -0.120, -0.072},
         {2, -0.052, -0.024}
@@ -259,7 +261,7 @@ void Foam::solidPhases::grains::warnResolution() const
         {
             continue;
         }
-        const scalar ratio = cellSize(celli)/(2*cloud.radii()[i]);
+        const scalar ratio = cellSizes_[celli]/(2*cloud.radii()[i]);
         smallest = min(smallest, ratio);
         below += ratio < (1 - 1e-9)*resolvedCellSize;  // 3 d cells, to rounding
     }
@@ -271,12 +273,12 @@ void Foam::solidPhases::grains::warnResolution() const
     }
     const word& porosity = projection_->type();
     OStringStream measuredText;
-    for (const measured& m : map)
+    for (const measured& m : measuredErrors)
     {
         if (porosity == "centre" || porosity == "divided")
         {
             measuredText
-                << (&m == map ? "" : ", ")
+                << (&m == measuredErrors ? "" : ", ")
                 << 100*(porosity == "centre" ? m.centre : m.divided) << " % at "
                 << m.cellSize << " d";
         }
@@ -300,17 +302,6 @@ void Foam::solidPhases::grains::warnResolution() const
 }
 
 
-Foam::scalar Foam::solidPhases::grains::cellSize(const label celli) const
-{
-    // a 2D mesh is one cell thick: its cells' size is in the x-y plane
-    if (cloud_->dimension() == 2)
-    {
-        return std::sqrt(mesh_.V()[celli]/mesh_.bounds().span().z());
-    }
-    return std::cbrt(mesh_.V()[celli]);
-}
-
-
 Foam::scalar Foam::solidPhases::grains::courantNumber() const
 {
     const grainCloud& cloud = cloud_();
@@ -322,7 +313,7 @@ Foam::scalar Foam::solidPhases::grains::courantNumber() const
         if (celli >= 0)
         {
             courant =
-                max(courant, mag(cloud.velocities()[i])*deltaT/cellSize(celli));
+                max(courant, mag(cloud.velocities()[i])*deltaT/cellSizes_[celli]);
         }
     }
     return returnReduce(courant, maxOp<scalar>());

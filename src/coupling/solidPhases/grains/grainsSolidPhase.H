@@ -197,6 +197,9 @@ private:
     // Wall-clock seconds of the current step
 
         clock::time_point stepStart_;
+        //- Each cell's edge length (cellEdgeLengths.H)
+        scalarField cellSizes_;
+
         scalar timeGrains_;
         scalar timeDetection_;
         scalar timeContact_;
@@ -209,10 +212,6 @@ private:
 
     //- alpha, Us, Kd, UsDrag from the cloud
     void project();
-
-    //- A cell's edge length: the cube root of its volume (2D: the square
-    //  root of its area)
-    scalar cellSize(const label celli) const;
 
     //- A warning at start when grains are in cells smaller than
     //  resolvedCellSize grain diameters, with what the stability map
