@@ -4,7 +4,6 @@
 \*---------------------------------------------------------------------------*/
 
 #include "dividedGrainProjection.H"
-#include "cyclicPolyPatch.H"
 #include "addToRunTimeSelectionTable.H"
 
 namespace Foam
@@ -162,48 +161,6 @@ void Foam::grainProjections::divided::setSamplePoints()
 }
 
 
-void Foam::grainProjections::divided::setBoundaryFaces()
-{
-    const polyBoundaryMesh& patches = mesh_.boundaryMesh();
-    const label nInternal = mesh_.nInternalFaces();
-
-    cyclicCell_.setSize(mesh_.nBoundaryFaces());
-    cyclicCell_ = -1;
-    cyclicSeparation_.setSize(mesh_.nBoundaryFaces());
-    cyclicSeparation_ = Zero;
-
-    for (const polyPatch& pp : patches)
-    {
-        const cyclicPolyPatch* cpp = isA<cyclicPolyPatch>(pp);
-        if (!cpp)
-        {
-            continue;
-        }
-        if (!cpp->parallel())
-        {
-            WarningInFunction
-                << "Cyclic patch " << pp.name() << " is rotational: grain"
-                << " sample points crossing it are given to the grain's"
-                << " centre cell" << endl;
-            continue;
-        }
-
-        const cyclicPolyPatch& nbr = cpp->neighbPatch();
-        const labelUList& nbrCells = nbr.faceCells();
-        const vectorField::subField Cf(pp.faceCentres());
-        const vectorField::subField nbrCf(nbr.faceCentres());
-        forAll(pp, k)
-        {
-            const label bf = pp.start() + k - nInternal;
-            cyclicCell_[bf] = nbrCells[k];
-            // Computed per face pair, with no reliance on the sign
-            // convention of coupledPolyPatch::separation()
-            cyclicSeparation_[bf] = nbrCf[k] - Cf[k];
-        }
-    }
-}
-
-
 Foam::grainProjections::divided::divided
 (
     const fvMesh& mesh,
@@ -213,7 +170,8 @@ Foam::grainProjections::divided::divided
 :
     weightedGrainProjection(mesh, coeffs, referenceDiameter),
     nD_(mesh.nSolutionD()),
-    sampleWeight_(0)
+    sampleWeight_(0),
+    cyclics_(mesh)
 {
     if
     (
@@ -227,7 +185,6 @@ Foam::grainProjections::divided::divided
     }
 
     setSamplePoints();
-    setBoundaryFaces();
 
     const vectorField& Sf = mesh.faceAreas();
     faceExtent_.setSize(mesh.nFaces());
@@ -280,22 +237,19 @@ Foam::label Foam::grainProjections::divided::crossFace
     point& b
 )
 {
-    if (facei < mesh_.nInternalFaces())
-    {
-        const label own = mesh_.faceOwner()[facei];
-        return own == c ? mesh_.faceNeighbour()[facei] : own;
-    }
-
-    const label bf = facei - mesh_.nInternalFaces();
-    const label next = cyclicCell_[bf];
+    vector shift;
+    const label next = cyclics_.across(mesh_, facei, c, shift);
     if (next < 0)
     {
         ++stats_.pointsOutside;
         return -1;
     }
-    a += cyclicSeparation_[bf];
-    b += cyclicSeparation_[bf];
-    ++stats_.cyclicCrossings;
+    if (facei >= mesh_.nInternalFaces())
+    {
+        a += shift;
+        b += shift;
+        ++stats_.cyclicCrossings;
+    }
     return next;
 }
 

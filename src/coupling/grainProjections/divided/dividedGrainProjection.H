@@ -75,6 +75,7 @@ SourceFiles
 #define dividedGrainProjection_H
 
 #include "weightedGrainProjection.H"
+#include "translationalCyclics.H"
 
 namespace Foam
 {
@@ -117,17 +118,13 @@ private:
     //  |Sf| in 3D, |Sf in the x-y plane| in 2D
     scalarField faceExtent_;
 
-    //- Per boundary face: the cell across a translational cyclic patch
-    //  (-1: the point leaves the mesh) and the shift of a point crossing
-    labelList cyclicCell_;
-    vectorField cyclicSeparation_;
+    //- Where a point leaving through a boundary face goes
+    const translationalCyclics cyclics_;
 
     statistics stats_;
 
 
     void setSamplePoints();
-
-    void setBoundaryFaces();
 
     //- Faces of the current grain's centre cell that the grain crosses,
     //  with the outward sign of their area vector and the distance of the

@@ -122,8 +122,8 @@ Foam::solidPhases::grains::grains
     (
         wordList
         ({
-            "mode", "drag", "porosity", "alphaMin", "onClip",
-            "meanPressureGradient"
+            "mode", "drag", "porosity", "dragPorosity", "alphaMin",
+            "onClip", "meanPressureGradient"
         })
     );
     for (const word& model : grainDragModel::dictionaryConstructorTablePtr_->sortedToc())
@@ -131,6 +131,10 @@ Foam::solidPhases::grains::grains
         validEntries.append(model + "Coeffs");
     }
     for (const word& model : grainProjection::dictionaryConstructorTablePtr_->sortedToc())
+    {
+        validEntries.append(model + "Coeffs");
+    }
+    for (const word& model : grainDragPorosity::dictionaryConstructorTablePtr_->sortedToc())
     {
         validEntries.append(model + "Coeffs");
     }
@@ -179,6 +183,7 @@ Foam::solidPhases::grains::grains
     if (!dry_)
     {
         drag_ = grainDragModel::New(coeffs_);
+        dragPorosity_ = grainDragPorosity::New(mesh, coeffs_);
     }
     projection_ =
         grainProjection::New(mesh, coeffs_, cloud_->referenceDiameter());
@@ -504,7 +509,11 @@ void Foam::solidPhases::grains::correct
         Uexchange_ = faceDrag::exchangeVelocity(alphaPhi, alpha_);
         projection_->gather(Uexchange_, Ugrain);
         projection_->gather(gradPrgh, gradPrghGrain);
-        projection_->gather(alpha_, alphaGrain);
+        dragPorosity_->evaluate
+        (
+            cloud.centres(), cloud.volumes(), cloud.cells(), projection_(),
+            alpha_, alphaMin_, alphaGrain
+        );
 
         List<vector> force(nGrains);
         forAll(force, i)
@@ -653,6 +662,11 @@ void Foam::solidPhases::grains::endStep()
     if (!dry_)
     {
         Info<< ", drag imbalance " << dragImbalance_;
+        if (dragPorosity_->clippedGrains())
+        {
+            Info<< ", drag porosity of " << dragPorosity_->clippedGrains()
+                << " grains raised to alphaMin";
+        }
         if (outerChange_ >= 0)
         {
             Info<< ", outer change " << outerChange_

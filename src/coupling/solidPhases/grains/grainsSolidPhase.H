@@ -111,6 +111,7 @@ SourceFiles
 #include "grainCloud.H"
 #include "grainDragModel.H"
 #include "grainProjection.H"
+#include "grainDragPorosity.H"
 #include "interfaceQuasiNewton.H"
 #include "Enum.H"
 #include <chrono>
@@ -143,6 +144,7 @@ private:
     autoPtr<grainCloud> cloud_;
     autoPtr<grainDragModel> drag_;
     autoPtr<grainProjection> projection_;
+    autoPtr<grainDragPorosity> dragPorosity_;
 
     //- The fluid velocity the grains are given: reconstruct(alphaPhi)/alpha,
     //  the velocity of the fluxes on which the face drag acts (faceDrag.H),

@@ -1,0 +1,138 @@
+/*---------------------------------------------------------------------------*\
+    nscdFoam: OpenFOAM + Non-Smooth Contact Dynamics for immersed granular flows
+    SPDX-License-Identifier: GPL-3.0-or-later
+
+Class
+    Foam::grainDragPorosities::grainCentred
+
+Description
+    Each grain's drag porosity from the grains around it: the solid fraction
+    of a kernel centred on the grain, one cell wide,
+
+        phi_i = sum_j int_cube_j K(y - x_i) dy / int_mesh K(y - x_i) dy,
+        alpha_i = max(1 - phi_i, alphaMin),
+
+    K(t) = prod_d k(t_d; h_d) over the mesh's solution directions, with the
+    hat k(t; h) = max(1 - |t|/h, 0)/h and h_d the extent of the grain's own
+    cell along d (uniform across the depth of a 2D mesh). The solid is each
+    grain j as the cube of its volume centred on it (a square of its area in
+    2D: inside the mesh wherever the grain is, so that a layer of grains on a
+    wall has the kernel's normalisation near the wall, which points of
+    volume would not). The sums run over the grains and the cells reached
+    from the grain's cell through faces while they meet the kernel: walls and
+    other patches end the kernel, so its normalisation is the part inside the
+    mesh, and translational cyclics carry it across with their shift.
+
+    Why: with the cell's porosity every grain of a cell feels the same drag,
+    and a mesh's period-two pattern of dense and sparse cells is a steady
+    state of the grains' transport whose grains gather at faces and lock
+    (doc/theory/coupling.md, "Drag porosity"). The kernel's porosity is
+    continuous in the positions and peaks where grains gather, wherever
+    that is against the faces; on a lattice whose spacing divides h it is
+    the lattice's porosity exactly at any offset (the hat's lattice sum is
+    a partition of unity, and so is that of the hat smoothed by the cube).
+    Near a wall (within h of it) a lattice is off by up to 1.5 % (3D) and
+    1.3 % (2D): the cubes do not fill the space between the grains as the
+    kernel's normalisation does (tests/coupling/dragPorosity).
+
+    One cell, not more: a hat of half-width 2h would not see the mesh's
+    period-two pattern at all (its transform vanishes there), and the bed
+    jams again (tutorials/fluidisedBed, measured). The price is a bias in
+    dilute suspensions: the grain sits at its kernel's peak, so its own
+    volume counts more than its neighbours', none of which can be within a
+    diameter of it. For a random suspension the mean excess is about
+    V K(0) S(0), S(0) the structure factor at zero wavenumber (for hard
+    spheres (1 - phi)^4/(1 + 2 phi)^2): measured with cells of 2 d, 73 % too
+    dense at a solid fraction of 0.05, 25 % at 0.1, 7 % at 0.2 and 1 to 2 %
+    at 0.3 to 0.36 (doc/theory/coupling.md, "Drag porosity"). For beds and
+    dense suspensions, not dilute ones.
+
+    Needs cells that are boxes aligned with the axes (blockMesh, graded or
+    not), where the kernel's integral over a cell is exact: any other cell
+    is an input error at start. Cost: a walk over the cells the kernel
+    meets and their grains, per grain.
+
+        dragPorosity    grainCentred;   // no coefficients
+
+SourceFiles
+    grainCentredDragPorosity.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef grainCentredDragPorosity_H
+#define grainCentredDragPorosity_H
+
+#include "grainDragPorosity.H"
+#include "translationalCyclics.H"
+#include "DynamicList.H"
+#include "Tuple2.H"
+
+namespace Foam
+{
+namespace grainDragPorosities
+{
+
+class grainCentred
+:
+    public grainDragPorosity
+{
+    //- Solution directions (3, or 2 with z empty)
+    const Vector<label> solutionD_;
+
+
+    //- Per cell: its box
+    List<point> cellMin_;
+    List<point> cellMax_;
+
+    const translationalCyclics cyclics_;
+
+    //- The grains of each cell: cellGrains_[cellStart_[c] ...
+    //  cellStart_[c + 1] - 1]
+    labelList cellStart_;
+    labelList cellGrains_;
+
+    //- The cells (with the shift across cyclics) the current grain's
+    //  kernel has reached: a stamp per cell, and the rare second shifts
+    //  of a cell reached around a short periodic direction
+    labelList visitedBy_;
+    List<vector> visitedShift_;
+    DynamicList<Tuple2<label, vector>> visitedAgain_;
+    DynamicList<Tuple2<label, vector>> front_;
+
+    //- Per grain: the side of the cube of its volume
+    scalarField sides_;
+
+    label clipped_;
+
+
+    //- First visit of cell c with this shift by grain i
+    bool firstVisit(label c, const vector& shift, label i, scalar tolerance);
+
+public:
+
+    TypeName("grainCentred");
+
+    grainCentred(const fvMesh& mesh, const dictionary& coeffs);
+
+    virtual ~grainCentred() = default;
+
+    virtual void evaluate
+    (
+        const UList<point>& centres,
+        const UList<scalar>& volumes,
+        const labelUList& cells,
+        const grainProjection& projection,
+        const volScalarField& alpha,
+        scalar alphaMin,
+        List<scalar>& alphaGrain
+    );
+
+    virtual label clippedGrains() const { return clipped_; }
+};
+
+} // End namespace grainDragPorosities
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //

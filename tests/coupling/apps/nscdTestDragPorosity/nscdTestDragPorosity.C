@@ -1,0 +1,260 @@
+/*---------------------------------------------------------------------------*\
+    nscdFoam: OpenFOAM + Non-Smooth Contact Dynamics for immersed granular flows
+    SPDX-License-Identifier: GPL-3.0-or-later
+
+Application
+    nscdTestDragPorosity
+
+Description
+    Measurements of the grain-centred drag porosity (grainDragPorosity
+    grainCentred) on the case's mesh, for tests/coupling/dragPorosity. The
+    mesh is uniform, cells of h = (hx, hy, hz). Reads system/dragPorosityTestDict:
+
+        diameter    0.01;              // grain diameter
+        spacing     (0.02 0.02 0.02);  // simple cubic lattice spacing
+        offset      (0.003 0.001 0.007); // lattice origin (a grain there)
+
+    fills the mesh with the lattice (grains wholly inside it) and prints
+
+        RESULT <quantity> <value>
+
+    - interiorError: the largest |phi_i/phi_lattice - 1| over grains whose
+      kernel (h from them along each non-periodic direction, plus half a
+      grain's cube) stays inside the mesh; wallError: the same over the
+      others (none in a periodic box: -1);
+    - jumpGrainCentred, jumpCell: the largest change of any grain's
+      porosity when grain 0 moves by 1e-9 h across the nearest internal face of its
+      cell, grain-centred and from the projection (divided) gathered.
+
+\*---------------------------------------------------------------------------*/
+
+#include "fvCFD.H"
+#include "grainDragPorosity.H"
+#include "grainProjection.H"
+#include "cyclicPolyPatch.H"
+#include <cstdio>
+
+using namespace Foam;
+
+namespace
+{
+
+void result(const word& quantity, const double value)
+{
+    char buf[64];
+    std::snprintf(buf, sizeof(buf), "%.6e", value);
+    Info<< "RESULT " << quantity << ' ' << buf << endl;
+}
+
+struct grains
+{
+    DynamicList<point> x;
+    DynamicList<scalar> V;
+    DynamicList<label> cells;
+};
+
+} // End anonymous namespace
+
+
+int main(int argc, char *argv[])
+{
+    #include "setRootCase.H"
+    #include "createTime.H"
+    #include "createMesh.H"
+
+    const IOdictionary testDict
+    (
+        IOobject
+        (
+            "dragPorosityTestDict",
+            runTime.system(),
+            mesh,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE
+        )
+    );
+    const scalar d = testDict.get<scalar>("diameter");
+    const vector a = testDict.get<vector>("spacing");
+    const vector offset = testDict.get<vector>("offset");
+
+    const label nD = mesh.nSolutionD();
+    const Vector<label> solutionD = mesh.solutionD();
+    const boundBox& bb = mesh.bounds();
+    const scalar depth = bb.span().z();
+    const scalar V =
+        nD == 3
+      ? constant::mathematical::pi*pow3(d)/6
+      : constant::mathematical::pi*sqr(d)/4*depth;
+    const boundBox cell0(mesh.points(), mesh.cellPoints()[0], false);
+    const vector h = cell0.span();
+
+    // Directions that are periodic (a cyclic patch normal to them)
+    Vector<bool> periodic(false, false, false);
+    for (const polyPatch& pp : mesh.boundaryMesh())
+    {
+        if (isA<cyclicPolyPatch>(pp) && pp.size())
+        {
+            const vector n = cmptMag(pp.faceAreas()[0]/mag(pp.faceAreas()[0]));
+            periodic[findMax(n)] = true;
+        }
+    }
+
+    dictionary cloudDict;
+    cloudDict.add("porosity", "divided");
+    dictionary dividedCoeffs;
+    dividedCoeffs.add("smoothingLength", 0);
+    cloudDict.add("dividedCoeffs", dividedCoeffs);
+    autoPtr<grainProjection> projection = grainProjection::New(mesh, cloudDict, d);
+    dictionary gcDict;
+    gcDict.add("dragPorosity", "grainCentred");
+    autoPtr<grainDragPorosity> grainCentred = grainDragPorosity::New(mesh, gcDict);
+    autoPtr<grainDragPorosity> cellPorosity = grainDragPorosity::New(mesh, dictionary());
+
+    volScalarField alpha
+    (
+        IOobject("alpha", runTime.timeName(), mesh),
+        mesh,
+        dimensionedScalar("one", dimless, 1.0)
+    );
+
+    // Porosities of a grain set by both models; alpha from the projection
+    const auto evaluate = [&](const grains& g, List<scalar>& gc, List<scalar>& ce)
+    {
+        List<scalar> radii(g.x.size(), d/2);
+        projection->update(g.x, radii, g.cells);
+        scalarField solid;
+        projection->spread(g.V, solid);
+        alpha.primitiveFieldRef() = 1 - solid;
+        alpha.correctBoundaryConditions();
+        grainCentred->evaluate(g.x, g.V, g.cells, projection(), alpha, 1e-3, gc);
+        cellPorosity->evaluate(g.x, g.V, g.cells, projection(), alpha, 1e-3, ce);
+    };
+    const auto add = [&](grains& g, point p)
+    {
+        if (nD == 2)
+        {
+            p.z() = bb.centre().z();
+        }
+        const label c = mesh.findCell(p);
+        if (c < 0)
+        {
+            FatalErrorInFunction << "Grain " << p << " not in the mesh" << exit(FatalError);
+        }
+        g.x.append(p);
+        g.V.append(V);
+        g.cells.append(c);
+    };
+    const scalar side = std::pow(nD == 3 ? V : V/depth, 1.0/nD);
+
+    // The lattice, grains wholly inside the mesh
+    grains lattice;
+    Vector<label> n(0, 0, 0);
+    for (direction k = 0; k < 3; ++k)
+    {
+        n[k] = solutionD[k] < 0 ? 0 : label(bb.span()[k]/a[k] + 1);
+    }
+    for (label i = -n.x(); i <= n.x(); ++i)
+    for (label j = -n.y(); j <= n.y(); ++j)
+    for (label k = -n.z(); k <= n.z(); ++k)
+    {
+        const point p(offset + cmptMultiply(vector(i, j, k), a));
+        bool inside = true;
+        for (direction c = 0; c < 3; ++c)
+        {
+            if (solutionD[c] < 0)
+            {
+                continue;
+            }
+            inside = inside
+             && (periodic[c]
+                  ? p[c] >= bb.min()[c] && p[c] < bb.max()[c]
+                  : p[c] - d/2 >= bb.min()[c] && p[c] + d/2 <= bb.max()[c]);
+        }
+        if (inside)
+        {
+            add(lattice, p);
+        }
+    }
+    scalar phiLattice = V;
+    for (direction c = 0; c < 3; ++c)
+    {
+        phiLattice /= solutionD[c] < 0 ? depth : a[c];
+    }
+    Info<< lattice.x.size() << " grains, lattice solid fraction " << phiLattice << endl;
+
+    List<scalar> gc, ce;
+    evaluate(lattice, gc, ce);
+    scalar interiorError = 0, wallError = -1;
+    forAll(gc, i)
+    {
+        bool interior = true;
+        for (direction c = 0; c < 3; ++c)
+        {
+            if (solutionD[c] >= 0 && !periodic[c])
+            {
+                const scalar reach = h[c] + side/2;
+                interior = interior
+                 && lattice.x[i][c] - reach >= bb.min()[c]
+                 && lattice.x[i][c] + reach <= bb.max()[c];
+            }
+        }
+        const scalar error = mag((1 - gc[i])/phiLattice - 1);
+        if (interior)
+        {
+            interiorError = max(interiorError, error);
+        }
+        else
+        {
+            wallError = max(wallError, error);
+        }
+    }
+    result("interiorError", interiorError);
+    result("wallError", wallError);
+
+    // Continuity: grain 0 across the nearest internal face of its cell
+    {
+        const point x0 = lattice.x[0];
+        const boundBox box(mesh.points(), mesh.cellPoints()[lattice.cells[0]], false);
+        direction axis = 0;
+        scalar nearest = GREAT, target = 0;
+        for (direction c = 0; c < 3; ++c)
+        {
+            if (solutionD[c] < 0)
+            {
+                continue;
+            }
+            for (const scalar face : {box.min()[c], box.max()[c]})
+            {
+                const bool internal =
+                    face > bb.min()[c] + SMALL && face < bb.max()[c] - SMALL;
+                if (internal && mag(face - x0[c]) < nearest)
+                {
+                    nearest = mag(face - x0[c]);
+                    axis = c;
+                    target = face;
+                }
+            }
+        }
+        List<scalar> gcBelow, ceBelow, gcAbove, ceAbove;
+        grains moved(lattice);
+        for (const scalar side : {-1, 1})
+        {
+            point p = x0;
+            p[axis] = target + side*1e-9*h[axis];
+            moved.x[0] = p;
+            moved.cells[0] = mesh.findCell(p);
+            evaluate(moved, side < 0 ? gcBelow : gcAbove, side < 0 ? ceBelow : ceAbove);
+        }
+        scalar jumpGc = 0, jumpCell = 0;
+        forAll(gcBelow, i)
+        {
+            jumpGc = max(jumpGc, mag(gcAbove[i] - gcBelow[i]));
+            jumpCell = max(jumpCell, mag(ceAbove[i] - ceBelow[i]));
+        }
+        result("jumpGrainCentred", jumpGc);
+        result("jumpCell", jumpCell);
+    }
+
+    Info<< "End" << endl;
+    return 0;
+}
