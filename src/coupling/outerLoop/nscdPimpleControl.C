@@ -9,6 +9,22 @@
 void Foam::nscdPimpleControl::readCoupling()
 {
     const dictionary& pimpleDict = dict();
+
+    // What OpenFOAM v1912's pimpleControl and solutionControl read, the
+    // reference pressure's entries (setRefCell, for the field p) and the
+    // coupling's own: any other entry would be ignored without a word
+    checkEntries
+    (
+        pimpleDict,
+        {
+            "nOuterCorrectors", "nCorrectors", "nNonOrthogonalCorrectors",
+            "momentumPredictor", "transonic", "consistent", "frozenFlow",
+            "residualControl", "solveFlow", "SIMPLErho",
+            "turbOnFinalIterOnly", "pRefCell", "pRefPoint", "pRefValue",
+            "grainCoupling"
+        }
+    );
+
     const dictionary* couplingDict = pimpleDict.findDict("grainCoupling");
 
     iterated_ = couplingDict != nullptr;
