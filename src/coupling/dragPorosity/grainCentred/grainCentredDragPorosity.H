@@ -50,7 +50,11 @@ Description
     Needs cells that are boxes aligned with the axes (blockMesh, graded or
     not), where the kernel's integral over a cell is exact: any other cell
     is an input error at start. Cost: a walk over the cells the kernel
-    meets and their grains, per grain.
+    meets, about 3^D, and their grains, per grain; where a periodic
+    direction is only a cell long the kernel meets each cell three times
+    along it (packedBedErgun's bed3, 9,974 grains in 6 cells of a column
+    periodic in x and y: 25 to 87 s per step, against 12 ms with the cell's
+    porosity). Meant for meshes of a few grains' diameters per cell.
 
         dragPorosity    grainCentred;   // no coefficients
 

@@ -20,6 +20,9 @@ Description
             DiFeliceCoeffs { exponent 3.8; }
             porosity    divided;    // grainProjection, coefficients in <type>Coeffs
             dividedCoeffs { smoothingLength 0; }
+            dragPorosity cell;      // or grainCentred: the porosity each
+                                    // grain's drag law is given
+                                    // (grainDragPorosity)
             alphaMin    0.3;        // alpha is clipped here ...
             onClip      report;     // ... and the clipping logged, or fatal
             meanPressureGradient none;  // or balanceWeight (below)
