@@ -43,6 +43,7 @@ Foam::grainDragPorosities::grainCentred::grainCentred
 :
     grainDragPorosity(mesh),
     solutionD_(mesh.solutionD()),
+    hatD_(solutionD_),
     cellMin_(mesh.nCells()),
     cellMax_(mesh.nCells()),
     cyclics_(mesh),
@@ -74,6 +75,63 @@ Foam::grainDragPorosities::grainCentred::grainCentred
                 << box.volume() << exit(FatalIOError);
         }
     }
+
+    const Vector<label> wrapped(wrappedDirections());
+    for (direction d = 0; d < vector::nComponents; ++d)
+    {
+        if (wrapped[d] > 0)
+        {
+            hatD_[d] = -1;
+            Info<< "Drag porosity " << typeName << ": uniform along "
+                << vector::componentNames[d]
+                << " (periodic and one cell long)" << endl;
+        }
+    }
+}
+
+
+Foam::Vector<Foam::label>
+Foam::grainDragPorosities::grainCentred::wrappedDirections() const
+{
+    const vector span(mesh_.bounds().span());
+    const vectorField& Sf = mesh_.faceAreas();
+    Vector<label> wrapped(Zero);
+    for (direction d = 0; d < vector::nComponents; ++d)
+    {
+        if (solutionD_[d] < 0)
+        {
+            continue;
+        }
+        const scalar tolerance = 1e-9*span[d];
+        bool oneCell = true;
+        forAll(cellMin_, celli)
+        {
+            oneCell = oneCell
+             && mag(cellMax_[celli][d] - cellMin_[celli][d] - span[d])
+              < tolerance;
+        }
+        for
+        (
+            label facei = mesh_.nInternalFaces();
+            oneCell && facei < mesh_.nFaces();
+            ++facei
+        )
+        {
+            if (mag(Sf[facei][d]) < 0.5*mag(Sf[facei]))
+            {
+                continue;
+            }
+            const label bf = facei - mesh_.nInternalFaces();
+            const vector& shift = cyclics_.separation[bf];
+            oneCell =
+                cyclics_.cell[bf] >= 0
+             && mag(mag(shift[d]) - span[d]) < tolerance
+             && mag(shift) - mag(shift[d]) < tolerance;
+        }
+        reduce(oneCell, andOp<bool>());
+        wrapped[d] = oneCell ? 1 : 0;
+    }
+    return wrapped;
 }
 
 
@@ -200,7 +258,7 @@ void Foam::grainDragPorosities::grainCentred::evaluate
             scalar weight = 1;
             for (direction d = 0; d < vector::nComponents; ++d)
             {
-                if (solutionD_[d] < 0)
+                if (hatD_[d] < 0)
                 {
                     continue;
                 }
@@ -224,7 +282,7 @@ void Foam::grainDragPorosities::grainCentred::evaluate
                 for (direction d = 0; d < vector::nComponents; ++d)
                 {
                     w *=
-                        solutionD_[d] < 0
+                        hatD_[d] < 0
                       ? 1/(cellMax_[c][d] - cellMin_[c][d])
                       : hatIntegral(t[d] - side/2, t[d] + side/2, h[d])/side;
                 }
@@ -238,7 +296,18 @@ void Foam::grainDragPorosities::grainCentred::evaluate
                 vector separation;
                 const label next = cyclics_.across(mesh_, facei, c, separation);
                 const vector nextShift(shift - separation);
-                if (next >= 0 && firstVisit(next, nextShift, i, tolerance))
+                bool aroundWrapped = false;
+                for (direction d = 0; d < vector::nComponents; ++d)
+                {
+                    aroundWrapped = aroundWrapped
+                     || (hatD_[d] < 0 && mag(separation[d]) > tolerance);
+                }
+                if
+                (
+                    next >= 0
+                 && !aroundWrapped
+                 && firstVisit(next, nextShift, i, tolerance)
+                )
                 {
                     front_.append(Tuple2<label, vector>(next, nextShift));
                 }

@@ -50,11 +50,16 @@ Description
     Needs cells that are boxes aligned with the axes (blockMesh, graded or
     not), where the kernel's integral over a cell is exact: any other cell
     is an input error at start. Cost: a walk over the cells the kernel
-    meets, about 3^D, and their grains, per grain; where a periodic
-    direction is only a cell long the kernel meets each cell three times
-    along it (packedBedErgun's bed3, 9,974 grains in 6 cells of a column
-    periodic in x and y: 25 to 87 s per step, against 12 ms with the cell's
-    porosity). Meant for meshes of a few grains' diameters per cell.
+    meets, about 3^D, and their grains, per grain.
+
+    A periodic direction only one cell long (a column one cell across with
+    cyclic sides) is summed in closed form: the hat's periodic images add up
+    to 1/h_d everywhere, so along it the kernel is uniform and the grains'
+    images are not walked (walked, the kernel met each cell three times
+    along every such direction). Meant for cells of a few grains across:
+    the cost grows with the grains per cell (packedBedErgun's bed3, 1,660
+    grains per cell: 1.25 s per step, against 5 ms with the cell's
+    porosity).
 
         dragPorosity    grainCentred;   // no coefficients
 
@@ -83,6 +88,11 @@ class grainCentred
     //- Solution directions (3, or 2 with z empty)
     const Vector<label> solutionD_;
 
+    //- Directions along which the kernel is a hat: the solution
+    //  directions less those that are periodic and one cell long, where
+    //  it is uniform (-1)
+    Vector<label> hatD_;
+
 
     //- Per cell: its box
     List<point> cellMin_;
@@ -108,6 +118,11 @@ class grainCentred
 
     label clipped_;
 
+
+    //- The solution directions along which the mesh is one cell long and
+    //  periodic: every cell spans the whole mesh along it and the patches
+    //  that end it are translational cyclics shifting by that span
+    Vector<label> wrappedDirections() const;
 
     //- First visit of cell c with this shift by grain i
     bool firstVisit(label c, const vector& shift, label i, scalar tolerance);

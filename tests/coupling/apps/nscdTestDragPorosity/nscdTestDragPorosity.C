@@ -26,12 +26,22 @@ Description
       porosity when grain 0 moves by 1e-9 h across the nearest internal face of its
       cell, grain-centred and from the projection (divided) gathered.
 
+    With
+
+        randomGrains 150;    // instead of spacing and offset
+        seed         3;
+
+    it places that many grains at random instead (cubes inside the mesh,
+    overlaps allowed) and prints each grain's centre and grain-centred
+    porosity, "GRAIN x y z alpha", for a reference computed outside.
+
 \*---------------------------------------------------------------------------*/
 
 #include "fvCFD.H"
 #include "grainDragPorosity.H"
 #include "grainProjection.H"
 #include "cyclicPolyPatch.H"
+#include "Random.H"
 #include <cstdio>
 
 using namespace Foam;
@@ -74,8 +84,6 @@ int main(int argc, char *argv[])
         )
     );
     const scalar d = testDict.get<scalar>("diameter");
-    const vector a = testDict.get<vector>("spacing");
-    const vector offset = testDict.get<vector>("offset");
 
     const label nD = mesh.nSolutionD();
     const Vector<label> solutionD = mesh.solutionD();
@@ -145,6 +153,41 @@ int main(int argc, char *argv[])
         g.cells.append(c);
     };
     const scalar side = std::pow(nD == 3 ? V : V/depth, 1.0/nD);
+
+    if (testDict.found("randomGrains"))
+    {
+        Random random(testDict.get<label>("seed"));
+        grains cloud;
+        for (label i = 0; i < testDict.get<label>("randomGrains"); ++i)
+        {
+            point p;
+            for (direction c = 0; c < 3; ++c)
+            {
+                const scalar margin = periodic[c] ? 0 : side/2;
+                p[c] =
+                    bb.min()[c] + margin
+                  + random.sample01<scalar>()*(bb.span()[c] - 2*margin);
+            }
+            add(cloud, p);
+        }
+        List<scalar> gc, ce;
+        evaluate(cloud, gc, ce);
+        forAll(gc, i)
+        {
+            char buf[128];
+            std::snprintf
+            (
+                buf, sizeof(buf), "%.17g %.17g %.17g %.17g",
+                cloud.x[i].x(), cloud.x[i].y(), cloud.x[i].z(), gc[i]
+            );
+            Info<< "GRAIN " << buf << endl;
+        }
+        Info<< "End" << endl;
+        return 0;
+    }
+
+    const vector a = testDict.get<vector>("spacing");
+    const vector offset = testDict.get<vector>("offset");
 
     // The lattice, grains wholly inside the mesh
     grains lattice;
