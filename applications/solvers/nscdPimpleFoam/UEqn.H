@@ -19,14 +19,16 @@ tmp<fvVectorMatrix> tUEqn
 );
 fvVectorMatrix& UEqn = tUEqn.ref();
 
-if (solid->active())
+if (solid->active() && !solid->continuityFromAlpha())
 {
     // Turn the conservative form into alpha DU/Dt for whatever part of
-    // ddt(alpha) + div(alphaPhi) the solid data do not balance (grain
-    // projections conserve solid volume only approximately). SuSp: implicit
-    // only where it adds to the diagonal; a grain entering a cell makes
-    // ddt(alpha) jump, and as an implicit sink that could make the diagonal
-    // negative
+    // ddt(alpha) + div(alphaPhi) the solid flux does not balance (with a
+    // projection that is not continuous in the grains' positions the solid
+    // flux cannot match the change of alpha; with one that is, the pressure
+    // equation balances ddt(alpha) itself and this term is zero). SuSp:
+    // implicit only where it adds to the diagonal; a grain entering a cell
+    // makes ddt(alpha) jump, and as an implicit sink that could make the
+    // diagonal negative
     UEqn += fvm::SuSp(fvc::div(solid->phiSolid()) - fvc::ddt(alpha), U);
 }
 

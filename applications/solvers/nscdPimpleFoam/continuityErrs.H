@@ -1,9 +1,21 @@
-// Mixture continuity error, div(alphaPhi + phiSolid), weighted by cell volume
+// Continuity error of what the pressure equation balances, div(alphaPhi)
+// plus the solid's volume rate (div(phiSolid) or ddt(alpha)), weighted by
+// cell volume
 {
     volScalarField contErr(fvc::div(alphaPhi));
-    if (phiSolid.valid())
+    if (solidVolumeRate.valid())
     {
-        contErr += fvc::div(phiSolid());
+        contErr += solidVolumeRate();
+
+        // The fluid's own volume balance, ddt(alpha) + div(alphaPhi): with
+        // the solid flux, the part that UEqn.H's SuSp term absorbs
+        const scalarField fluidBalance
+        (
+            runTime.deltaTValue()
+           *(fvc::ddt(alpha) + fvc::div(alphaPhi))().primitiveField()
+        );
+        Info<< "fluid volume balance : max |ddt(alpha) + div(alphaPhi)| dt = "
+            << gMax(mag(fluidBalance)()) << endl;
     }
 
     const scalar sumLocalContErr = runTime.deltaTValue()*

@@ -1,4 +1,6 @@
-// Pressure correction with mixture continuity div(alphaPhi + phiSolid) = 0,
+// Pressure correction with mixture continuity div(alphaPhi + phiSolid) = 0
+// (or ddt(alpha) + div(alphaPhi) = 0 where alpha is continuous in the
+// grains' motion: solidPhase::solidVolumeRate),
 //   alphaPhi = alphaf phi,  phi = phiHbyA - alphaf rAUf snGrad(p_rgh) |Sf|,
 // so that the pressure Laplacian has the coefficient alphaf^2 rAUf. Without
 // an active solid phase this is pimpleFoam's corrector. With one
@@ -119,10 +121,12 @@ surfaceScalarField Dp("Dp", alphaf*alphaf*rAUf);
 // Update the pressure BCs to ensure flux consistency
 constrainPressure(p_rgh, alpha, U, alphaPhiHbyA, Dp, MRF);
 
-tmp<surfaceScalarField> phiSolid;
+// The volume the solid takes from the fluid: div(phiSolid), or ddt(alpha)
+// where alpha is continuous in the grains' motion
+tmp<volScalarField> solidVolumeRate;
 if (solid->active())
 {
-    phiSolid = solid->phiSolid();
+    solidVolumeRate = solid->solidVolumeRate();
 }
 
 // Non-orthogonal pressure corrector loop
@@ -132,9 +136,9 @@ while (pimple.correctNonOrthogonal())
     (
         fvm::laplacian(Dp, p_rgh) == fvc::div(alphaPhiHbyA)
     );
-    if (phiSolid.valid())
+    if (solidVolumeRate.valid())
     {
-        pEqn -= fvc::div(phiSolid());
+        pEqn -= solidVolumeRate();
     }
 
     pEqn.setReference(pRefCell, pRefValue - getRefCellValue(gh, pRefCell));

@@ -44,36 +44,14 @@ Foam::grainDragPorosities::grainCentred::grainCentred
     grainDragPorosity(mesh),
     solutionD_(mesh.solutionD()),
     hatD_(solutionD_),
-    cellMin_(mesh.nCells()),
-    cellMax_(mesh.nCells()),
-    cyclics_(mesh),
+    boxes_(mesh, coeffs, "dragPorosity " + typeName),
     cellStart_(mesh.nCells() + 1, 0),
-    visitedBy_(mesh.nCells(), -1),
-    visitedShift_(mesh.nCells(), Zero),
     clipped_(0)
 {
     // The kernel is the cell's own size: it takes no coefficients
     if (coeffs.dictName() == typeName + "Coeffs")
     {
         checkEntries(coeffs, wordList());
-    }
-
-    const pointField& points = mesh.points();
-    const scalarField& V = mesh.V();
-    forAll(cellMin_, celli)
-    {
-        const boundBox box(points, mesh.cellPoints()[celli], false);
-        cellMin_[celli] = box.min();
-        cellMax_[celli] = box.max();
-        if (mag(box.volume() - V[celli]) > 1e-6*box.volume())
-        {
-            FatalIOErrorInFunction(coeffs)
-                << "Entry 'dragPorosity " << typeName << "' needs cells that"
-                << " are boxes aligned with the axes; cell " << celli
-                << " (centre " << mesh.C()[celli] << ") has volume "
-                << V[celli] << " against its bounding box's "
-                << box.volume() << exit(FatalIOError);
-        }
     }
 
     const Vector<label> wrapped(wrappedDirections());
@@ -104,11 +82,10 @@ Foam::grainDragPorosities::grainCentred::wrappedDirections() const
         }
         const scalar tolerance = 1e-9*span[d];
         bool oneCell = true;
-        forAll(cellMin_, celli)
+        for (label celli = 0; celli < mesh_.nCells(); ++celli)
         {
             oneCell = oneCell
-             && mag(cellMax_[celli][d] - cellMin_[celli][d] - span[d])
-              < tolerance;
+             && mag(boxes_.span(celli)[d] - span[d]) < tolerance;
         }
         for
         (
@@ -122,9 +99,9 @@ Foam::grainDragPorosities::grainCentred::wrappedDirections() const
                 continue;
             }
             const label bf = facei - mesh_.nInternalFaces();
-            const vector& shift = cyclics_.separation[bf];
+            const vector& shift = boxes_.cyclics().separation[bf];
             oneCell =
-                cyclics_.cell[bf] >= 0
+                boxes_.cyclics().cell[bf] >= 0
              && mag(mag(shift[d]) - span[d]) < tolerance
              && mag(shift) - mag(shift[d]) < tolerance;
         }
@@ -132,36 +109,6 @@ Foam::grainDragPorosities::grainCentred::wrappedDirections() const
         wrapped[d] = oneCell ? 1 : 0;
     }
     return wrapped;
-}
-
-
-bool Foam::grainDragPorosities::grainCentred::firstVisit
-(
-    const label c,
-    const vector& shift,
-    const label i,
-    const scalar tolerance
-)
-{
-    if (visitedBy_[c] != i)
-    {
-        visitedBy_[c] = i;
-        visitedShift_[c] = shift;
-        return true;
-    }
-    if (mag(visitedShift_[c] - shift) < tolerance)
-    {
-        return false;
-    }
-    for (const Tuple2<label, vector>& v : visitedAgain_)
-    {
-        if (v.first() == c && mag(v.second() - shift) < tolerance)
-        {
-            return false;
-        }
-    }
-    visitedAgain_.append(Tuple2<label, vector>(c, shift));
-    return true;
 }
 
 
@@ -219,7 +166,7 @@ void Foam::grainDragPorosities::grainCentred::evaluate
             {
                 if (solutionD_[d] < 0)
                 {
-                    size /= cellMax_[cells[i]][d] - cellMin_[cells[i]][d];
+                    size /= boxes_.span(cells[i])[d];
                 }
             }
             sides_[i] = std::pow(size, 1.0/mesh_.nSolutionD());
@@ -227,9 +174,7 @@ void Foam::grainDragPorosities::grainCentred::evaluate
         }
     }
 
-    visitedBy_ = -1;
     clipped_ = 0;
-    const cellList& meshCells = mesh_.cells();
     for (label i = 0; i < nGrains; ++i)
     {
         const label home = cells[i];
@@ -237,39 +182,49 @@ void Foam::grainDragPorosities::grainCentred::evaluate
         {
             continue;
         }
-        const vector h(cellMax_[home] - cellMin_[home]);
+        const vector h(boxes_.span(home));
         const scalar tolerance = 1e-6*cmptMax(h);
 
-        scalar solid = 0;
-        scalar kernel = 0;
-        visitedAgain_.clear();
-        front_.clear();
-        firstVisit(home, Zero, i, tolerance);
-        front_.append(Tuple2<label, vector>(home, Zero));
-        while (front_.size())
+        // Whether the kernel meets the cell (shifted) or the cubes of its
+        // grains: not around a direction it is uniform along
+        const auto meets = [&](const label c, const vector& shift)
         {
-            const Tuple2<label, vector> visit = front_.remove();
-            const label c = visit.first();
-            const vector& shift = visit.second();
-
-            // Whether the kernel meets the cell or the cubes of its grains,
-            // and its integral over the cell
-            bool meets = true;
-            scalar weight = 1;
             for (direction d = 0; d < vector::nComponents; ++d)
             {
                 if (hatD_[d] < 0)
                 {
+                    if (solutionD_[d] >= 0 && mag(shift[d]) > tolerance)
+                    {
+                        return false;
+                    }
                     continue;
                 }
-                const scalar a = cellMin_[c][d] + shift[d] - x[i][d];
-                const scalar b = cellMax_[c][d] + shift[d] - x[i][d];
-                meets = meets && a - halfSide < h[d] && b + halfSide > -h[d];
-                weight *= hatIntegral(a, b, h[d]);
+                const scalar a = boxes_.min(c)[d] + shift[d] - x[i][d];
+                const scalar b = boxes_.max(c)[d] + shift[d] - x[i][d];
+                if (a - halfSide >= h[d] || b + halfSide <= -h[d])
+                {
+                    return false;
+                }
             }
-            if (!meets)
+            return true;
+        };
+
+        scalar solid = 0;
+        scalar kernel = 0;
+        const auto integrate = [&](const label c, const vector& shift)
+        {
+            scalar weight = 1;
+            for (direction d = 0; d < vector::nComponents; ++d)
             {
-                continue;
+                if (hatD_[d] >= 0)
+                {
+                    weight *= hatIntegral
+                    (
+                        boxes_.min(c)[d] + shift[d] - x[i][d],
+                        boxes_.max(c)[d] + shift[d] - x[i][d],
+                        h[d]
+                    );
+                }
             }
             kernel += weight;
 
@@ -283,36 +238,13 @@ void Foam::grainDragPorosities::grainCentred::evaluate
                 {
                     w *=
                         hatD_[d] < 0
-                      ? 1/(cellMax_[c][d] - cellMin_[c][d])
+                      ? 1/boxes_.span(c)[d]
                       : hatIntegral(t[d] - side/2, t[d] + side/2, h[d])/side;
                 }
                 solid += w;
             }
-
-            for (const label facei : meshCells[c])
-            {
-                // A point crossing a cyclic moves by its separation: the
-                // cell across, seen from the grain, by the opposite
-                vector separation;
-                const label next = cyclics_.across(mesh_, facei, c, separation);
-                const vector nextShift(shift - separation);
-                bool aroundWrapped = false;
-                for (direction d = 0; d < vector::nComponents; ++d)
-                {
-                    aroundWrapped = aroundWrapped
-                     || (hatD_[d] < 0 && mag(separation[d]) > tolerance);
-                }
-                if
-                (
-                    next >= 0
-                 && !aroundWrapped
-                 && firstVisit(next, nextShift, i, tolerance)
-                )
-                {
-                    front_.append(Tuple2<label, vector>(next, nextShift));
-                }
-            }
-        }
+        };
+        boxes_.walk(home, meets, integrate);
 
         alphaGrain[i] = 1 - solid/kernel;
         if (alphaGrain[i] < alphaMin)

@@ -72,9 +72,7 @@ SourceFiles
 #define grainCentredDragPorosity_H
 
 #include "grainDragPorosity.H"
-#include "translationalCyclics.H"
-#include "DynamicList.H"
-#include "Tuple2.H"
+#include "boxCellWalk.H"
 
 namespace Foam
 {
@@ -94,24 +92,13 @@ class grainCentred
     Vector<label> hatD_;
 
 
-    //- Per cell: its box
-    List<point> cellMin_;
-    List<point> cellMax_;
-
-    const translationalCyclics cyclics_;
+    //- The cells' boxes, and the walk over those a kernel meets
+    boxCellWalk boxes_;
 
     //- The grains of each cell: cellGrains_[cellStart_[c] ...
     //  cellStart_[c + 1] - 1]
     labelList cellStart_;
     labelList cellGrains_;
-
-    //- The cells (with the shift across cyclics) the current grain's
-    //  kernel has reached: a stamp per cell, and the rare second shifts
-    //  of a cell reached around a short periodic direction
-    labelList visitedBy_;
-    List<vector> visitedShift_;
-    DynamicList<Tuple2<label, vector>> visitedAgain_;
-    DynamicList<Tuple2<label, vector>> front_;
 
     //- Per grain: the side of the cube of its volume
     scalarField sides_;
@@ -123,9 +110,6 @@ class grainCentred
     //  periodic: every cell spans the whole mesh along it and the patches
     //  that end it are translational cyclics shifting by that span
     Vector<label> wrappedDirections() const;
-
-    //- First visit of cell c with this shift by grain i
-    bool firstVisit(label c, const vector& shift, label i, scalar tolerance);
 
 public:
 

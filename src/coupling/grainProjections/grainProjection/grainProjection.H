@@ -25,7 +25,7 @@ Description
     (constant/nscdProperties), coefficients in the sub-dictionary
     `<type>Coeffs`:
 
-        porosity    divided;            // centre | divided
+        porosity    divided;            // centre | divided | cube
         dividedCoeffs
         {
             smoothingLength 0;          // in grain diameters, 0 = off
@@ -103,6 +103,12 @@ public:
     // Member Functions
 
         const fvMesh& mesh() const { return mesh_; }
+
+        //- Whether the weights are continuous in the grains' positions, so
+        //  that the change of the spread solid volume is what the grains'
+        //  motion carries and the fluid's continuity may take it as it is
+        //  (doc/theory/coupling.md, "Continuity")
+        virtual bool continuous() const { return false; }
 
         //- New grain positions: compute and cache the weights w_ic.
         //  centres: in 2D on the mesh's mid-plane z; cells: the cell that

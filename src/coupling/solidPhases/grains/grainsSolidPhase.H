@@ -246,6 +246,11 @@ public:
 
     virtual const volVectorField& UsDrag() const { return UsDrag_; }
 
+    virtual bool continuityFromAlpha() const
+    {
+        return projection_->continuous();
+    }
+
     const grainCloud& cloud() const { return cloud_(); }
 
     virtual scalar courantNumber() const;

@@ -121,3 +121,13 @@ Foam::tmp<Foam::surfaceScalarField> Foam::solidPhase::phiSolid() const
 {
     return fvc::flux((1.0 - alpha_)*Us_);
 }
+
+
+Foam::tmp<Foam::volScalarField> Foam::solidPhase::solidVolumeRate() const
+{
+    if (continuityFromAlpha())
+    {
+        return fvc::ddt(alpha_);
+    }
+    return fvc::div(phiSolid());
+}

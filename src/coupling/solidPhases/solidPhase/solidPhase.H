@@ -117,6 +117,19 @@ public:
         //- Solid volume flux (1 - alpha) Us through the faces [m^3/s]
         virtual tmp<surfaceScalarField> phiSolid() const;
 
+        //- True when the fluid's continuity takes the solid's volume from
+        //  the change of alpha, ddt(alpha) + div(alphaPhi) = 0, because
+        //  alpha is continuous in the solid's motion (grains with a
+        //  continuous projection); false: from the solid flux,
+        //  div(alphaPhi + phiSolid) = 0 (doc/theory/coupling.md,
+        //  "Continuity")
+        virtual bool continuityFromAlpha() const { return false; }
+
+        //- The volume the solid takes from the fluid per unit volume and
+        //  time [1/s], what the pressure equation balances:
+        //  ddt(alpha) if continuityFromAlpha(), else div(phiSolid)
+        tmp<volScalarField> solidVolumeRate() const;
+
         //- The uniform part of grad(p_rgh) [m/s^2], in a domain periodic
         //  along gravity where no wall carries the solid's weight: the
         //  solver adds it to the pressure gradient the fluid and the solid

@@ -24,7 +24,9 @@ Description
       others (none in a periodic box: -1);
     - jumpGrainCentred, jumpCell: the largest change of any grain's
       porosity when grain 0 moves by 1e-9 h across the nearest internal face of its
-      cell, grain-centred and from the projection (divided) gathered.
+      cell, grain-centred and from the projection (divided) gathered;
+      jumpCube: the same for the cube projection's alpha gathered (the
+      projection continuous in the positions).
 
     With
 
@@ -117,6 +119,10 @@ int main(int argc, char *argv[])
     gcDict.add("dragPorosity", "grainCentred");
     autoPtr<grainDragPorosity> grainCentred = grainDragPorosity::New(mesh, gcDict);
     autoPtr<grainDragPorosity> cellPorosity = grainDragPorosity::New(mesh, dictionary());
+    dictionary cubeDict;
+    cubeDict.add("porosity", "cube");
+    cubeDict.add("cubeCoeffs", dividedCoeffs);
+    autoPtr<grainProjection> cube = grainProjection::New(mesh, cubeDict, d);
 
     volScalarField alpha
     (
@@ -124,6 +130,18 @@ int main(int argc, char *argv[])
         mesh,
         dimensionedScalar("one", dimless, 1.0)
     );
+
+    // The cube projection's alpha gathered at the grains
+    const auto cubePorosity = [&](const grains& g, List<scalar>& cu)
+    {
+        List<scalar> radii(g.x.size(), d/2);
+        cube->update(g.x, radii, g.cells);
+        scalarField solid;
+        cube->spread(g.V, solid);
+        alpha.primitiveFieldRef() = 1 - solid;
+        alpha.correctBoundaryConditions();
+        cube->gather(alpha, cu);
+    };
 
     // Porosities of a grain set by both models; alpha from the projection
     const auto evaluate = [&](const grains& g, List<scalar>& gc, List<scalar>& ce)
@@ -278,7 +296,7 @@ int main(int argc, char *argv[])
                 }
             }
         }
-        List<scalar> gcBelow, ceBelow, gcAbove, ceAbove;
+        List<scalar> gcBelow, ceBelow, gcAbove, ceAbove, cuBelow, cuAbove;
         grains moved(lattice);
         for (const scalar side : {-1, 1})
         {
@@ -287,15 +305,18 @@ int main(int argc, char *argv[])
             moved.x[0] = p;
             moved.cells[0] = mesh.findCell(p);
             evaluate(moved, side < 0 ? gcBelow : gcAbove, side < 0 ? ceBelow : ceAbove);
+            cubePorosity(moved, side < 0 ? cuBelow : cuAbove);
         }
-        scalar jumpGc = 0, jumpCell = 0;
+        scalar jumpGc = 0, jumpCell = 0, jumpCube = 0;
         forAll(gcBelow, i)
         {
             jumpGc = max(jumpGc, mag(gcAbove[i] - gcBelow[i]));
             jumpCell = max(jumpCell, mag(ceAbove[i] - ceBelow[i]));
+            jumpCube = max(jumpCube, mag(cuAbove[i] - cuBelow[i]));
         }
         result("jumpGrainCentred", jumpGc);
         result("jumpCell", jumpCell);
+        result("jumpCube", jumpCube);
     }
 
     Info<< "End" << endl;

@@ -930,6 +930,13 @@ int main(int argc, char *argv[])
     const scalar d = dict.subDict("grains").get<scalar>("diameter");
     const dictionary& configs = dict.subDict("configurations");
 
+    // Every configuration once before any grain is placed: bad input (an
+    // unknown model, a mesh a model cannot take) fails here with its message
+    for (const entry& e : configs)
+    {
+        grainProjection::New(mesh, e.dict(), d);
+    }
+
     for (const word& test : dict.get<wordList>("tests"))
     {
         Info<< nl << "Test " << test << endl;
