@@ -1158,7 +1158,9 @@ void Foam::GrainCloud<Dim>::setFluidForces
 (
     const UList<vector>& force,
     const UList<scalar>& beta,
-    const UList<vector>& Ufluid
+    const UList<vector>& Ufluid,
+    const UList<scalar>& betaRotation,
+    const UList<vector>& fluidSpin
 )
 {
     nscd::System<Dim>& sys = engine_->system;
@@ -1167,7 +1169,14 @@ void Foam::GrainCloud<Dim>::setFluidForces
     forAll(force, id)
     {
         sys.setExternalForce(id, toEngine<Dim>(force[id]*perDepth));
-        sys.setDrag(id, beta[id]*perDepth, toEngine<Dim>(Ufluid[id]));
+        sys.setDrag
+        (
+            id,
+            beta[id]*perDepth,
+            toEngine<Dim>(Ufluid[id]),
+            betaRotation[id]*perDepth,
+            angularToEngine<Dim>(fluidSpin[id])
+        );
     }
     engine_->force = force;
     engine_->beta = beta;

@@ -204,7 +204,9 @@ public:
     (
         const UList<vector>& force,
         const UList<scalar>& beta,
-        const UList<vector>& Ufluid
+        const UList<vector>& Ufluid,
+        const UList<scalar>& betaRotation,
+        const UList<vector>& fluidSpin
     );
 
     virtual void storeState();

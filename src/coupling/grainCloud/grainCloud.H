@@ -217,14 +217,18 @@ public:
     // Coupled step
 
         //- Fluid forces for the next evolve, per grain: force [N] applied
-        //  explicitly, and an implicit drag beta [N s/m] towards the fluid
+        //  explicitly, an implicit drag beta [N s/m] towards the fluid
         //  velocity Ufluid, i.e. beta (Ufluid - u) with u the end-of-step
-        //  grain velocity
+        //  grain velocity, and an implicit torque betaRotation [N m s]
+        //  towards the fluid's angular velocity fluidSpin (half its
+        //  vorticity), betaRotation (fluidSpin - omega)
         virtual void setFluidForces
         (
             const UList<vector>& force,
             const UList<scalar>& beta,
-            const UList<vector>& Ufluid
+            const UList<vector>& Ufluid,
+            const UList<scalar>& betaRotation,
+            const UList<vector>& fluidSpin
         ) = 0;
 
         //- Remember the grain state (positions, velocities, contact impulses)

@@ -34,6 +34,8 @@ template<int Dim> void Grains<Dim>::permute(const std::vector<int>& order) {
   permuteArray(externalTorque, order);
   permuteArray(dragCoefficient, order);
   permuteArray(fluidVelocity, order);
+  permuteArray(rotationalDragCoefficient, order);
+  permuteArray(fluidAngularVelocity, order);
 }
 
 template struct Grains<2>;

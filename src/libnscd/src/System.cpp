@@ -221,6 +221,8 @@ int System<Dim>::addGrain(const Vec& position, double radius, int material, cons
   if (!grains_.dragCoefficient.empty()) {
     grains_.dragCoefficient.push_back(0.0);
     grains_.fluidVelocity.push_back(Vec::Zero());
+    grains_.rotationalDragCoefficient.push_back(0.0);
+    grains_.fluidAngularVelocity.push_back(DimTraits<Dim>::zeroAngular());
   }
   indexOfId_.push_back(grains_.size() - 1);
   uncheckedGrains_ = true;
@@ -275,18 +277,29 @@ template<int Dim> void System<Dim>::setExternalForce(int id, const Vec& force, c
   grains_.externalTorque[k] = torque;
 }
 
-template<int Dim> void System<Dim>::setDrag(int id, double beta, const Vec& fluidVelocity) {
+template<int Dim>
+void System<Dim>::setDrag(int id, double beta, const Vec& fluidVelocity, double rotationalBeta,
+                          const AngVec& fluidAngularVelocity) {
   checkId(id, "setDrag");
   if (!(beta >= 0.0) || !std::isfinite(beta))
     throw InputError(grainName(id) + ": drag coefficient must be finite and >= 0, got " + std::to_string(beta));
   if (!fluidVelocity.allFinite()) throw InputError(grainName(id) + ": fluid velocity is not finite");
+  if (!(rotationalBeta >= 0.0) || !std::isfinite(rotationalBeta))
+    throw InputError(grainName(id) + ": rotational drag coefficient must be finite and >= 0, got " +
+                     std::to_string(rotationalBeta));
+  if (!finiteAngular<Dim>(fluidAngularVelocity))
+    throw InputError(grainName(id) + ": fluid angular velocity is not finite");
   const int k = indexOfId_[id];
   if (grains_.dragCoefficient.empty()) {
     grains_.dragCoefficient.assign(grains_.size(), 0.0);
     grains_.fluidVelocity.assign(grains_.size(), Vec::Zero());
+    grains_.rotationalDragCoefficient.assign(grains_.size(), 0.0);
+    grains_.fluidAngularVelocity.assign(grains_.size(), DimTraits<Dim>::zeroAngular());
   }
   grains_.dragCoefficient[k] = beta;
   grains_.fluidVelocity[k] = fluidVelocity;
+  grains_.rotationalDragCoefficient[k] = rotationalBeta;
+  grains_.fluidAngularVelocity[k] = fluidAngularVelocity;
 }
 
 template<int Dim> void System<Dim>::reorder() {
@@ -398,12 +411,17 @@ template<int Dim> StepReport System<Dim>::step(double h) {
   problem_.velocity.reserve(nBodies);
   problem_.invMass.reserve(nBodies);
   problem_.invInertia.reserve(nBodies);
+  // The drag torque implicit like the drag: effective inertia I + h betaRot
+  auto effectiveInertia = [&](int k) {
+    const double betaRot = dragged ? grains_.rotationalDragCoefficient[k] : 0.0;
+    return betaRot > 0.0 ? grains_.inertia[k] + h * betaRot : grains_.inertia[k];
+  };
   for (int k = 0; k < n; ++k) {
     double effectiveMass;
     problem_.velocity.push_back(freeVelocity(k, effectiveMass));
     const bool fixed = grains_.fixed[k];
     problem_.invMass.push_back(fixed ? 0.0 : 1.0 / effectiveMass);
-    problem_.invInertia.push_back(fixed ? 0.0 : 1.0 / grains_.inertia[k]);
+    problem_.invInertia.push_back(fixed ? 0.0 : 1.0 / effectiveInertia(k));
   }
 
   const Vec period = periodicity_.hi - periodicity_.lo;
@@ -584,7 +602,16 @@ template<int Dim> StepReport System<Dim>::step(double h) {
   for (int k = 0; k < n; ++k)
     if (!grains_.fixed[k]) {
       const AngVec& torque = forced ? grains_.externalTorque[k] : DimTraits<Dim>::zeroAngular();
-      problem_.angularVelocity[k] = problem_.angularVelocity[k] + (h / grains_.inertia[k]) * torque;
+      const double betaRot = dragged ? grains_.rotationalDragCoefficient[k] : 0.0;
+      if (betaRot > 0.0) {
+        const AngVec& fluidSpin = grains_.fluidAngularVelocity[k];
+        problem_.angularVelocity[k] =
+            (grains_.inertia[k] * problem_.angularVelocity[k] + h * (torque + betaRot * fluidSpin)) /
+            effectiveInertia(k);
+      } else {
+        // the same bits as without a drag torque at all
+        problem_.angularVelocity[k] = problem_.angularVelocity[k] + (h / grains_.inertia[k]) * torque;
+      }
     }
   for (int w = 0; w < nWalls; ++w) problem_.angularVelocity.push_back(DimTraits<Dim>::zeroAngular());
   if (settings_.recordContactProblem) {
@@ -733,6 +760,8 @@ template<int Dim> typename System<Dim>::State System<Dim>::saveState() const {
   std::vector<AngVec>().swap(s.grains.externalTorque);
   std::vector<double>().swap(s.grains.dragCoefficient);
   std::vector<Vec>().swap(s.grains.fluidVelocity);
+  std::vector<double>().swap(s.grains.rotationalDragCoefficient);
+  std::vector<AngVec>().swap(s.grains.fluidAngularVelocity);
   s.wallOffsets = walls_.offsets();
   s.impulses = memory_;
   s.time = time_;
@@ -749,7 +778,8 @@ template<int Dim> void System<Dim>::restoreState(const State& s) {
   const bool forced = !grains_.externalForce.empty(), dragged = !grains_.dragCoefficient.empty();
   std::vector<Vec> force(forced ? grains_.size() : 0), fluidVelocity(dragged ? grains_.size() : 0);
   std::vector<AngVec> torque(forced ? grains_.size() : 0);
-  std::vector<double> beta(dragged ? grains_.size() : 0);
+  std::vector<double> beta(dragged ? grains_.size() : 0), betaRot(beta.size());
+  std::vector<AngVec> fluidSpin(beta.size());
   for (int k = 0; k < grains_.size(); ++k) {
     const int id = grains_.stableId[k];
     if (forced) {
@@ -759,6 +789,8 @@ template<int Dim> void System<Dim>::restoreState(const State& s) {
     if (dragged) {
       beta[id] = grains_.dragCoefficient[k];
       fluidVelocity[id] = grains_.fluidVelocity[k];
+      betaRot[id] = grains_.rotationalDragCoefficient[k];
+      fluidSpin[id] = grains_.fluidAngularVelocity[k];
     }
   }
   if (s.orderVersion != orderVersion_ && !problem_.contacts.empty() && problemStableIds_.empty())
@@ -768,6 +800,8 @@ template<int Dim> void System<Dim>::restoreState(const State& s) {
   grains_.externalTorque.resize(torque.size());
   grains_.dragCoefficient.resize(beta.size());
   grains_.fluidVelocity.resize(fluidVelocity.size());
+  grains_.rotationalDragCoefficient.resize(betaRot.size());
+  grains_.fluidAngularVelocity.resize(fluidSpin.size());
   for (int k = 0; k < grains_.size(); ++k) {
     const int id = grains_.stableId[k];
     indexOfId_[id] = k;
@@ -778,6 +812,8 @@ template<int Dim> void System<Dim>::restoreState(const State& s) {
     if (dragged) {
       grains_.dragCoefficient[k] = beta[id];
       grains_.fluidVelocity[k] = fluidVelocity[id];
+      grains_.rotationalDragCoefficient[k] = betaRot[id];
+      grains_.fluidAngularVelocity[k] = fluidSpin[id];
     }
   }
   walls_.setOffsets(s.wallOffsets);

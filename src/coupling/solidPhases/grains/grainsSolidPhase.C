@@ -101,6 +101,7 @@ Foam::solidPhases::grains::grains
     alphaMin_(coeffs_.get<scalar>("alphaMin")),
     onClip_(clipActionNames.get("onClip", coeffs_)),
     meanPressureGradient_(Zero),
+    rotationalDrag_(false),
     clippedCells_(0),
     minRawAlpha_(1),
     clippedVolume_(0),
@@ -123,7 +124,7 @@ Foam::solidPhases::grains::grains
         wordList
         ({
             "mode", "drag", "porosity", "dragPorosity", "alphaMin",
-            "onClip", "meanPressureGradient"
+            "onClip", "meanPressureGradient", "rotationalDrag"
         })
     );
     for (const word& model : grainDragModel::dictionaryConstructorTablePtr_->sortedToc())
@@ -187,6 +188,18 @@ Foam::solidPhases::grains::grains
     }
     projection_ =
         grainProjection::New(mesh, coeffs_, cloud_->referenceDiameter());
+
+    const word rotationalDrag
+    (
+        coeffs_.getOrDefault<word>("rotationalDrag", "none")
+    );
+    if (rotationalDrag != "Stokes" && rotationalDrag != "none")
+    {
+        FatalIOErrorInFunction(coeffs_)
+            << "Entry 'rotationalDrag' must be Stokes or none, found "
+            << rotationalDrag << exit(FatalIOError);
+    }
+    rotationalDrag_ = rotationalDrag == "Stokes";
 
     const word meanGradient
     (
@@ -555,7 +568,20 @@ void Foam::solidPhases::grains::correct
                 drag_->K(alphaGrain[i], slip, 2*cloud.radii()[i], rho_, mu_)
                *cloud.volumes()[i];
         }
-        cloud.setFluidForces(force, betaLast_, Ugrain);
+        // The viscous torque: Stokes' 8 pi mu r^3 = 6 mu V towards half the
+        // fluid's vorticity
+        List<scalar> betaRotation(nGrains, scalar(0));
+        List<vector> fluidSpin(nGrains, Zero);
+        if (rotationalDrag_)
+        {
+            const volVectorField halfVorticity(0.5*fvc::curl(Uexchange_));
+            projection_->gather(halfVorticity, fluidSpin);
+            forAll(betaRotation, i)
+            {
+                betaRotation[i] = 6*mu_*cloud.volumes()[i];
+            }
+        }
+        cloud.setFluidForces(force, betaLast_, Ugrain, betaRotation, fluidSpin);
         UgrainLast_ = Ugrain;
     }
 

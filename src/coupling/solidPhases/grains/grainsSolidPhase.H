@@ -26,7 +26,25 @@ Description
             alphaMin    0.3;        // alpha is clipped here ...
             onClip      report;     // ... and the clipping logged, or fatal
             meanPressureGradient none;  // or balanceWeight (below)
+            rotationalDrag none;    // optional, or Stokes (below)
         }
+
+    rotationalDrag Stokes: the fluid's viscous torque on each grain,
+    6 mu V_i (Omega_i - omega_i), Omega_i = curl(U)/2 gathered at the grain
+    (in 3D 8 pi mu r^3, Stokes' rotating sphere; a 2D disk gets the sphere's
+    torque per unit volume, the 2D convention of the drag), implicit in the
+    grain step like the drag. A grain's spin relaxes in
+    I/(8 pi mu r^3) = rho_p d^2/(60 mu), a third of its translational
+    response time; without the torque the spins that frictional contacts
+    give the grains of a suspension never decay: in a frictional fluidised
+    bed (tutorials/fluidisedBed with friction 0.3) spins grew to 10 rad/s in
+    10 s and a grain's to 900 rad/s at 14 s, where the run stopped on its
+    speed check, and with the torque they stay below 0.7 rad/s (and
+    benchmarks/fluidisedColumn's frictional column runs 3.5 times faster).
+    The single sphere's value, with no correction for the neighbours; its
+    reaction on the fluid is not applied (the averaged equations carry no
+    couple stress). Not yet the default (none keeps the results of every
+    validated case as they were; with Stokes the test suite passes).
 
     meanPressureGradient balanceWeight: for a domain periodic in every
     direction (no wall or open boundary carries the suspension's weight,
@@ -169,6 +187,9 @@ private:
     //- The uniform part of grad(p_rgh) that carries the grains' buoyant
     //  weight (meanPressureGradient balanceWeight), else zero [m/s^2]
     vector meanPressureGradient_;
+
+    //- Whether the grains feel the fluid's viscous torque (rotationalDrag)
+    bool rotationalDrag_;
 
     // Last projection
 

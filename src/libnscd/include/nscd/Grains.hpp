@@ -34,11 +34,16 @@ template<int Dim> struct Grains {
 
   // Set by the caller every coupled step (they persist until changed). Allocated
   // by the first setExternalForce / setDrag: empty means zero for every grain
-  // (a dry scene does not pay 80 B per grain in 3D for them).
+  // (a dry scene does not pay 112 B per grain in 3D for them).
   std::vector<Vec> externalForce;       // with externalTorque: both empty or both of size()
   std::vector<AngVec> externalTorque;
   std::vector<double> dragCoefficient;  // beta_i in N s/m (2D: per unit depth); with fluidVelocity
   std::vector<Vec> fluidVelocity;       // u_f,i
+  // The drag torque's coefficient and the fluid's angular velocity (half its vorticity) at the
+  // grain: torque betaRot_i (Omega_f,i - omega_i), in N m s (2D: per unit depth); allocated with
+  // dragCoefficient
+  std::vector<double> rotationalDragCoefficient;
+  std::vector<AngVec> fluidAngularVelocity;
 
   int size() const { return static_cast<int>(position.size()); }
   // Reorders every array: new index k holds the grain that was at order[k].

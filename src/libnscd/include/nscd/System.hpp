@@ -148,7 +148,10 @@ template<int Dim> class System {
 
   // ---- per coupled step (by stable id; values persist until changed)
   void setExternalForce(int id, const Vec& force, const AngVec& torque = DimTraits<Dim>::zeroAngular());
-  void setDrag(int id, double beta, const Vec& fluidVelocity);
+  // The drag, implicit in the step: force beta (u_f - v) and torque betaRot (Omega_f - omega),
+  // Omega_f the fluid's angular velocity at the grain (half its vorticity)
+  void setDrag(int id, double beta, const Vec& fluidVelocity, double rotationalBeta = 0.0,
+               const AngVec& fluidAngularVelocity = DimTraits<Dim>::zeroAngular());
 
   // ---- time stepping
   StepReport step(double h);

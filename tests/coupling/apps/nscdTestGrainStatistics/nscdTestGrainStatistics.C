@@ -121,6 +121,8 @@ public:
     (
         const UList<vector>&,
         const UList<scalar>&,
+        const UList<vector>&,
+        const UList<scalar>&,
         const UList<vector>&
     )
     {}
