@@ -10,7 +10,7 @@ Description
     its disk's area, through the mesh's depth), given to the cells in
     proportion to the cube's volume inside each:
 
-        w_ic = |cube_i ∩ cell_c| / |cube_i ∩ mesh|.
+        w_ic = |cube_i and cell_c| / |cube_i and the mesh|   (volumes of the overlaps).
 
     Why: the weights are continuous (piecewise linear) in the grain's
     position, so the solid fraction changes by what the grains' motion moves
@@ -21,10 +21,13 @@ Description
     (0.886 r in 2D), inside the grain's bounding box: a grain that touches a
     face from inside its cell gives that cell all its volume, so a lattice
     aligned with the cells has each cell's porosity exactly, as with
-    `divided`. The shape is cruder: a grain cut by a face puts a share on
-    each side that is linear in its distance to the face, against the
-    sphere's cap (its centre 0.3 d from the face: 12.8 % beyond it against
-    the sphere's 10.4 %), which smoothing over a grain's diameter hides.
+    `divided`. A grain cut by a face puts a share on each side that is
+    linear in its distance to the face, not the sphere's cap (its centre
+    0.3 d from the face: 12.8 % beyond it against the sphere's 10.4 %), yet
+    per cell it is closer to the exact intersections than divided's 55
+    points (tests/coupling/projection: at most 2.5 % of a grain's volume in
+    3D and 2.3 % in 2D, against 7.1 % and 12 %), and cheaper (0.35 against
+    1.6 microseconds per grain and update with cells of one diameter).
 
     Walls end the cube, which is renormalised to the part inside the mesh
     (nothing is lost); translational cyclics carry it across. Needs cells
