@@ -7,15 +7,20 @@
     {
         contErr += solidVolumeRate();
 
-        // The fluid's own volume balance, ddt(alpha) + div(alphaPhi): with
-        // the solid flux, the part that UEqn.H's SuSp term absorbs
-        const scalarField fluidBalance
+        // The fluid's own volume balance, ddt(alpha) + div(alphaPhi): the
+        // error above if continuity takes the change of alpha; with the
+        // solid flux, the part that UEqn.H's SuSp term absorbs
+        const scalar fluidBalance = runTime.deltaTValue()*gMax
         (
-            runTime.deltaTValue()
-           *(fvc::ddt(alpha) + fvc::div(alphaPhi))().primitiveField()
+            mag
+            (
+                solid->continuityFromAlpha()
+              ? contErr.primitiveField()
+              : (fvc::ddt(alpha) + fvc::div(alphaPhi))().primitiveField()
+            )()
         );
         Info<< "fluid volume balance : max |ddt(alpha) + div(alphaPhi)| dt = "
-            << gMax(mag(fluidBalance)()) << endl;
+            << fluidBalance << endl;
     }
 
     const scalar sumLocalContErr = runTime.deltaTValue()*

@@ -14,12 +14,13 @@ Description
 
     The constructor checks that every cell is a box aligned with the axes (its
     volume that of its bounding box) and otherwise stops with an error naming
-    the dictionary entry that asked for it. walk(home, meets, visit) visits
-    the cells reached from `home` for which meets(cell, shift) holds, each cell
-    once per shift: a shift is what the cell's box is moved by to be seen
-    from the point (the opposite of a point's move across the cyclics), and
-    around a periodic direction shorter than the box a cell is met with two
-    shifts. Walls and other patches end the walk.
+    the dictionary entry that asked for it. walk(home, visit) calls
+    visit(cell, shift) for the cells reached from `home`, each cell once per
+    shift, and goes on through the faces of those for which it returns true
+    (the box meets the cell): a shift is what the cell's box is moved by to
+    be seen from the point (the opposite of a point's move across the
+    cyclics), and around a periodic direction shorter than the box a cell is
+    met with two shifts. Walls and other patches end the walk.
 
 SourceFiles
     boxCellWalk.H (header only)
@@ -120,11 +121,17 @@ public:
 
     const translationalCyclics& cyclics() const { return cyclics_; }
 
-    //- Visit the cells reached from home (shift zero) while meets(c, shift)
-    //  holds: visit(c, shift) once per cell and shift
-    template<class Meets, class Visit>
-    void walk(const label home, const Meets& meets, const Visit& visit)
+    //- visit(c, shift) for the cells reached from home (shift zero), once
+    //  per cell and shift, through the faces of those it returns true for
+    template<class Visit>
+    void walk(const label home, const Visit& visit)
     {
+        // A stamp per walk; restarted before the label would overflow
+        if (walks_ == labelMax)
+        {
+            visitedBy_ = -1;
+            walks_ = 0;
+        }
         ++walks_;
         const scalar tolerance = 1e-6*cmptMax(span(home));
         visitedAgain_.clear();
@@ -137,11 +144,10 @@ public:
             const Tuple2<label, vector> here = front_.remove();
             const label c = here.first();
             const vector& shift = here.second();
-            if (!meets(c, shift))
+            if (!visit(c, shift))
             {
                 continue;
             }
-            visit(c, shift);
             for (const label facei : cells[c])
             {
                 // A point crossing a cyclic moves by its separation: the

@@ -185,9 +185,12 @@ void Foam::grainDragPorosities::grainCentred::evaluate
         const vector h(boxes_.span(home));
         const scalar tolerance = 1e-6*cmptMax(h);
 
-        // Whether the kernel meets the cell (shifted) or the cubes of its
-        // grains: not around a direction it is uniform along
-        const auto meets = [&](const label c, const vector& shift)
+        // The kernel's integral over the cell (shifted) and over the cubes
+        // of its grains, if it meets either: not around a direction it is
+        // uniform along
+        scalar solid = 0;
+        scalar kernel = 0;
+        const auto integrate = [&](const label c, const vector& shift)
         {
             for (direction d = 0; d < vector::nComponents; ++d)
             {
@@ -206,13 +209,7 @@ void Foam::grainDragPorosities::grainCentred::evaluate
                     return false;
                 }
             }
-            return true;
-        };
 
-        scalar solid = 0;
-        scalar kernel = 0;
-        const auto integrate = [&](const label c, const vector& shift)
-        {
             scalar weight = 1;
             for (direction d = 0; d < vector::nComponents; ++d)
             {
@@ -243,8 +240,9 @@ void Foam::grainDragPorosities::grainCentred::evaluate
                 }
                 solid += w;
             }
+            return true;
         };
-        boxes_.walk(home, meets, integrate);
+        boxes_.walk(home, integrate);
 
         alphaGrain[i] = 1 - solid/kernel;
         if (alphaGrain[i] < alphaMin)

@@ -84,14 +84,14 @@ void Foam::grainProjections::cube::update
             home,
             [&](const label c, const vector& shift)
             {
-                return c == home || overlap(c, shift) > 0;
-            },
-            [&](const label c, const vector& shift)
-            {
                 const scalar w = overlap(c, shift);
-                rowCells_.append(c);
-                rowWeights_.append(w);
-                inside += w;
+                if (w > 0)
+                {
+                    rowCells_.append(c);
+                    rowWeights_.append(w);
+                    inside += w;
+                }
+                return w > 0 || c == home;
             }
         );
 

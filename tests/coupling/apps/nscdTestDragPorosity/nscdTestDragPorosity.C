@@ -131,27 +131,28 @@ int main(int argc, char *argv[])
         dimensionedScalar("one", dimless, 1.0)
     );
 
+    // alpha from a projection of a grain set
+    const auto project = [&](grainProjection& p, const grains& g)
+    {
+        List<scalar> radii(g.x.size(), d/2);
+        p.update(g.x, radii, g.cells);
+        scalarField solid;
+        p.spread(g.V, solid);
+        alpha.primitiveFieldRef() = 1 - solid;
+        alpha.correctBoundaryConditions();
+    };
+
     // The cube projection's alpha gathered at the grains
     const auto cubePorosity = [&](const grains& g, List<scalar>& cu)
     {
-        List<scalar> radii(g.x.size(), d/2);
-        cube->update(g.x, radii, g.cells);
-        scalarField solid;
-        cube->spread(g.V, solid);
-        alpha.primitiveFieldRef() = 1 - solid;
-        alpha.correctBoundaryConditions();
+        project(cube(), g);
         cube->gather(alpha, cu);
     };
 
     // Porosities of a grain set by both models; alpha from the projection
     const auto evaluate = [&](const grains& g, List<scalar>& gc, List<scalar>& ce)
     {
-        List<scalar> radii(g.x.size(), d/2);
-        projection->update(g.x, radii, g.cells);
-        scalarField solid;
-        projection->spread(g.V, solid);
-        alpha.primitiveFieldRef() = 1 - solid;
-        alpha.correctBoundaryConditions();
+        project(projection(), g);
         grainCentred->evaluate(g.x, g.V, g.cells, projection(), alpha, 1e-3, gc);
         cellPorosity->evaluate(g.x, g.V, g.cells, projection(), alpha, 1e-3, ce);
     };
