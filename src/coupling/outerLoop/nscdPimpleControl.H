@@ -8,8 +8,8 @@ Class
 Description
     pimpleControl whose outer loop also iterates the fluid-solid coupling to
     a tolerance: the outer correctors of a step stop once the solid phase's
-    outer change (solidPhase::outerChange, for grains the relative change of
-    their fluid forces between the last two correctors) is at or below the
+    outer change (solidPhase::outerChange, for grains the residual of the
+    fixed point, grainsSolidPhase::couplingResidual) is at or below the
     tolerance, and a step that reaches nOuterCorrectors without it is
     logged, counted, and past a limit stops the run.
 

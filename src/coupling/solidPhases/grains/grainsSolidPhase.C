@@ -109,6 +109,7 @@ Foam::solidPhases::grains::grains
     clippedVolume_(0),
     solidVolumeError_(0),
     dragImbalance_(0),
+    fluidForceSize_(0),
     outerCorrector_(0),
     outerChange_(-1),
     outerConverged_(-1),
@@ -430,7 +431,8 @@ void Foam::solidPhases::grains::project()
     const scalar dt = mesh_.time().deltaTValue();
     const label nSub = max(cloud.report().subSteps, label(1));
     const bool stepTaken = UgrainLast_.size() == nGrains;
-    List<scalar> betaFluid(nGrains);
+    List<scalar>& betaFluid = fluidDragCoefficients_;
+    betaFluid.setSize(nGrains);
     List<vector> dragMomentum(nGrains);
     forAll(dragMomentum, i)
     {
@@ -594,6 +596,31 @@ void Foam::solidPhases::grains::updateDiffusionForce
 }
 
 
+Foam::scalar Foam::solidPhases::grains::couplingResidual
+(
+    const UList<vector>& Ufluid,
+    const UList<vector>& force
+) const
+{
+    // A velocity given wrong by dU changes the momentum the grain and the
+    // fluid exchange over the step by b dU, b the fluid's linearised drag
+    // coefficient; for a grain held by contacts that is its full beta. What
+    // the fluid gives is compared with what was given, not what is given
+    // now with what was given before: the accelerated iteration's steps can
+    // be small while it is still off the fixed point
+    // (doc/theory/coupling.md, "Outer loop")
+    scalar residual = 0;
+    forAll(force, i)
+    {
+        residual +=
+            fluidDragCoefficients_[i]*mag(Ufluid[i] - UgrainLast_[i])
+          + mag(force[i] - forceLast_[i]);
+    }
+    reduce(residual, sumOp<scalar>());
+    return fluidForceSize_ > VSMALL ? residual/fluidForceSize_ : 0;
+}
+
+
 void Foam::solidPhases::grains::correct
 (
     const volVectorField& U,
@@ -642,6 +669,13 @@ void Foam::solidPhases::grains::correct
             {
                 force[i] += diffusionForce_[i];
             }
+        }
+
+        // The outer loop's residual: what the fluid now gives the grains
+        // against what they were given in the last corrector, in force
+        if (outerCorrector_ > 0)
+        {
+            outerChange_ = couplingResidual(Ugrain, force);
         }
 
         // What the grains are given in this corrector: the fluid's velocity
@@ -693,6 +727,7 @@ void Foam::solidPhases::grains::correct
         }
         cloud.setFluidForces(force, betaLast_, Ugrain, betaRotation, fluidSpin);
         UgrainLast_ = Ugrain;
+        forceLast_ = force;
     }
 
     const clock::time_point grainsStart = clock::now();
@@ -743,27 +778,13 @@ void Foam::solidPhases::grains::correct
         );
         dragImbalance_ = scale > VSMALL ? mag(onGrains + onFluid)/scale : 0;
 
-        // How much the fluid force on the grains still changed from the
-        // previous outer corrector: the outer loop's residual (the drag
-        // imbalance above cannot show it, both drags see the same U)
-        List<vector> fluidForce(nGrains);
-        scalar change = 0, size = 0;
-        forAll(fluidForce, i)
+        // The scale of the outer loop's residual
+        fluidForceSize_ = 0;
+        forAll(cloud.fluidForces(), i)
         {
-            fluidForce[i] = cloud.fluidForces()[i];
-            if (outerCorrector_ > 0)
-            {
-                change += mag(fluidForce[i] - lastFluidForce_[i]);
-                size += mag(fluidForce[i]);
-            }
+            fluidForceSize_ += mag(cloud.fluidForces()[i]);
         }
-        if (outerCorrector_ > 0)
-        {
-            reduce(change, sumOp<scalar>());
-            reduce(size, sumOp<scalar>());
-            outerChange_ = size > VSMALL ? change/size : 0;
-        }
-        lastFluidForce_.transfer(fluidForce);
+        reduce(fluidForceSize_, sumOp<scalar>());
         ++outerCorrector_;
     }
 

@@ -133,7 +133,9 @@ Description
     fixed point the grains get exactly the fluid's values, one outer
     corrector is the staggered scheme, and a restart is exact. The
     correctors stop at the tolerance of PIMPLE/grainCoupling
-    (nscdPimpleControl.H) on the log's `outer change`.
+    (nscdPimpleControl.H) on the log's `outer change`, the fixed point's
+    residual: what the fluid gives the grains against what they were given,
+    the velocities weighted by b_i (couplingResidual).
 
     Every step the solid volume on the mesh is compared with the sum of grain
     volumes, and clipping of alpha at alphaMin is counted (cells, smallest raw
@@ -233,8 +235,16 @@ private:
 
     // Convergence of the outer loop
 
-        //- The fluid force on each grain from the last outer corrector
-        List<vector> lastFluidForce_;
+        //- The explicit fluid force given to each grain in the last outer
+        //  corrector (the velocity is UgrainLast_)
+        List<vector> forceLast_;
+
+        //- The fluid's linearised drag coefficient of each grain, b_i above
+        //  [N s/m], as the last projection gave it to the fluid
+        List<scalar> fluidDragCoefficients_;
+
+        //- sum |F_i| over the grains' fluid forces of the last corrector
+        scalar fluidForceSize_;
 
         //- The acceleration of what the fluid gives the grains
         interfaceQuasiNewton outerLoop_;
@@ -242,8 +252,8 @@ private:
         //- Correctors of the current step so far
         label outerCorrector_;
 
-        //- sum |F_k - F_k-1| / sum |F_k| over the grains' fluid forces of
-        //  the last two outer correctors (-1 with one corrector)
+        //- The outer loop's residual, couplingResidual() of this corrector
+        //  (-1 in a step's first corrector and with one corrector)
         scalar outerChange_;
 
         //- Whether the step's outer loop converged: 1, 0, or -1 when it was
@@ -272,6 +282,16 @@ private:
     //- diffusionForce_ (and the log's diffusivity and force ratio) from
     //  the grains' drag porosities and the fluid's current state
     void updateDiffusionForce(const List<scalar>& alphaGrain, const vector& g);
+
+    //- The residual of the outer loop's fixed point: the fluid's velocity
+    //  and explicit force at the grains now against what the grains were
+    //  given in the last corrector, sum_i (b_i |dU_i| + |dF_i|), relative
+    //  to sum_i |F_i| of the grains' fluid forces
+    scalar couplingResidual
+    (
+        const UList<vector>& Ufluid,
+        const UList<vector>& force
+    ) const;
 
     //- A warning at start when grains are in cells smaller than
     //  resolvedCellSize grain diameters, with what the stability map
