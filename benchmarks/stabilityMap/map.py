@@ -36,6 +36,9 @@ Sweeps (cases built from the tutorials' templates, in runCases/<sweep>/<run>):
   viscous number nu dt / h^2 of 1 to 1000 (h the cell size; grain and fluid Courant numbers stay
   below 0.01), 1 and 2 outer correctors, 40 steps. Quantity: as outerCorrectors, tolerance 5 %
   (the settling velocity over the second half of the steps).
+- viscousGraded: the same on a graded mesh, 16 layers whose halves are graded 10:1 towards the
+  middle (cells 2 x 2 x 0.24 d to 2 x 2 x 2.4 d), the viscous number the guard's (h the thinnest
+  layer's thickness, a cell's smallest extent) from 10 to 100.
 
 Classes: accurate; inaccurate (off by more than the tolerance); stopped (exit code 1 with a FOAM
 FATAL error: the solver named the problem); unstable (a crash (SIGFPE, SIGSEGV, abort), a NaN, a
@@ -230,7 +233,7 @@ def closure_settling(phi, d, rho, mu, rho_p=RHO_P):
     return math.copysign(e * w, rho_p - rho)
 
 
-def suspension_case(case, phi, d, rho, nu, dt, end, outer, rho_p=RHO_P, height=16):
+def suspension_case(case, phi, d, rho, nu, dt, end, outer, rho_p=RHO_P, height=16, graded=False):
     template = os.path.join(TUTORIALS, "hinderedSettling", "box")
     clone([(os.path.join(template, "0.orig"), "0"), (os.path.join(template, "constant"), "constant"),
            (os.path.join(template, "system"), "system")], case)
@@ -242,6 +245,9 @@ def suspension_case(case, phi, d, rho, nu, dt, end, outer, rho_p=RHO_P, height=1
                  f"((0 0 0) (32 0 0) (32 32 0) (0 32 0) (0 0 {z}) (32 0 {z}) (32 32 {z}) (0 32 {z}))")
         foam_set(case, "system/blockMeshDict", "blocks",
                  f"(hex (0 1 2 3 4 5 6 7) (8 8 {height // 2}) simpleGrading (1 1 1))")
+    if graded:   # 16 layers, each half graded 10:1 towards the middle: cells 2 x 2 x 0.24 d to 2.4 d
+        foam_set(case, "system/blockMeshDict", "blocks",
+                 "(hex (0 1 2 3 4 5 6 7) (8 8 16) simpleGrading (1 1 ((0.5 0.5 0.1) (0.5 0.5 10))))")
     sub_entry(case, "system/nscdSetGrainsDict", "solidFraction", phi)
     sub_entry(case, "system/nscdSetGrainsDict", "diameter", d)
     sub_entry(case, "system/nscdSetGrainsDict", "max", f"({side} {side} {side})")
@@ -255,7 +261,7 @@ def suspension_case(case, phi, d, rho, nu, dt, end, outer, rho_p=RHO_P, height=1
     foam_set(case, "system/fvSolution", "PIMPLE/nOuterCorrectors", outer)
     subprocess.run(["foamDictionary", "system/fvSolution", "-entry", "PIMPLE/grainCoupling", "-remove"],
                    cwd=case, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    code = sh("blockMesh && nscdSetGrains", case, "log.setup")
+    code = sh("blockMesh && nscdSetGrains && postProcess -func writeCellVolumes -time 0", case, "log.setup")
     return code or sh("nscdPimpleFoam", case, "log.nscdPimpleFoam")
 
 
@@ -263,13 +269,14 @@ def settling_velocity(case, phi):
     """-(1 - phi)(Us - Uf) averaged over the written times of the second half."""
     times = [t for t in time_dirs(case) if float(t) > 0]
     half = [t for t in times if float(t) >= 0.5 * float(times[-1])] if times else []
+    volumes = read_internal_field(os.path.join(case, "0", "V"))
     values = []
     for t in half:
         grains = cg.read_cloud(case, t)
         us = sum(u[2] for u in grains["U"]) / len(grains["U"])
         alpha = read_internal_field(os.path.join(case, t, "alpha"))
         u = read_internal_field(os.path.join(case, t, "U"))
-        uf = sum(a * v[2] for a, v in zip(alpha, u)) / sum(alpha)   # uniform cells
+        uf = sum(a * V * v[2] for a, V, v in zip(alpha, volumes, u)) / sum(a * V for a, V in zip(alpha, volumes))
         values.append(-(1 - phi) * (us - uf))
     return sum(values) / len(values) if values else float("nan")
 
@@ -336,6 +343,24 @@ def sweep_viscous():
     return rows
 
 
+def sweep_viscous_graded():
+    """The viscous sweep's suspension on a graded mesh: 16 layers of 2 x 2 d cells graded 10:1 in
+    each half, the thinnest 0.24 d (aspect ratio 8). The number is the guard's, nu dt / h^2 with h
+    the thinnest layer's thickness (a cell's smallest extent); by the cube root of its cells'
+    volume it is 17 times smaller."""
+    rows = []
+    phi, d, rho, nu = 0.1, 2e-4, 1261.0, 1.412 / 1261.0
+    h = 16 * d / 2 * (10 ** (1 / 7) - 1) / (10 ** (8 / 7) - 1)    # the thinnest layer
+    reference = closure_settling(phi, d, rho, rho * nu)
+    for outer in (1, 2):
+        for number in (10, 20, 30, 40, 100):
+            dt = number * h * h / nu
+            rows.append(suspension_row("viscousGraded", f"nu{number}_outer{outer}",
+                                       f"nu dt/h^2 {number}, nOuterCorrectors {outer}", phi, d, rho, nu, dt,
+                                       40 * dt, outer, reference, 0.05, graded=True))
+    return rows
+
+
 def sweep_swarm_time_step():
     rows = []
     results = {}
@@ -371,6 +396,8 @@ SWEEPS = {
     "grainCourant": ("Grain Courant number (dry deposit, settled height)", sweep_grain_courant),
     "outerCorrectors": ("Outer correctors (suspension at 0.2, settling velocity)", sweep_outer_correctors),
     "viscous": ("Viscous number (suspension at 0.1 in glycerol, settling velocity)", sweep_viscous),
+    "viscousGraded": ("Viscous number on a graded mesh (the same suspension, cells 8:1 to 1.2:1)",
+                      sweep_viscous_graded),
     "solidFraction": ("Solid fraction (suspension, settling velocity)", sweep_solid_fraction),
     "swarmTimeStep": ("Time step (2D swarm, CI size, fall velocity)", sweep_swarm_time_step),
     "densityRatio": ("Density ratio (one grain in a periodic box of water, settling velocity)",

@@ -8,8 +8,8 @@ Function
 Description
     Each cell's edge length h: the cube root of its volume, or in a 2D mesh
     (one cell thick along its empty directions) the square root of its area.
-    The length of the grain Courant number, the viscous number nu dt/h^2 and
-    the cell-to-grain ratio.
+    The length of the grain Courant number and the cell-to-grain ratio (the
+    viscous number takes a cell's smallest extent: viscousNumberGuard.H).
 
 SourceFiles
     cellEdgeLengths.H (header only)

@@ -4,20 +4,54 @@
 \*---------------------------------------------------------------------------*/
 
 #include "viscousNumberGuard.H"
-#include "cellEdgeLengths.H"
+#include "emptyPolyPatch.H"
+#include "wedgePolyPatch.H"
 
 namespace
 {
     // The map's accurate limits, one outer corrector and more (the header)
     constexpr Foam::scalar accurateWithOneCorrector = 30;
     constexpr Foam::scalar accurateWithMore = 100;
+
+    // Each cell's volume over its largest face, for a box its shortest edge.
+    // The faces of empty and wedge patches are left out: a 2D cell's extent
+    // is the one in its plane
+    Foam::tmp<Foam::scalarField> smallestExtents(const Foam::fvMesh& mesh)
+    {
+        using namespace Foam;
+        scalarField largestFace(mesh.nCells(), Zero);
+        const vectorField& areas = mesh.faceAreas();
+        const labelUList& owner = mesh.faceOwner();
+        const labelUList& neighbour = mesh.faceNeighbour();
+        forAll(neighbour, facei)
+        {
+            const scalar area = mag(areas[facei]);
+            largestFace[owner[facei]] = max(largestFace[owner[facei]], area);
+            largestFace[neighbour[facei]] =
+                max(largestFace[neighbour[facei]], area);
+        }
+        for (const polyPatch& patch : mesh.boundaryMesh())
+        {
+            if (isA<emptyPolyPatch>(patch) || isA<wedgePolyPatch>(patch))
+            {
+                continue;
+            }
+            forAll(patch, i)
+            {
+                const label facei = patch.start() + i;
+                largestFace[owner[facei]] =
+                    max(largestFace[owner[facei]], mag(areas[facei]));
+            }
+        }
+        return mesh.V().field()/largestFace;
+    }
 }
 
 
 Foam::viscousNumberGuard::viscousNumberGuard(const fvMesh& mesh)
 :
     mesh_(mesh),
-    inverseSizeSquared_(1/sqr(cellEdgeLengths(mesh)))
+    inverseSizeSquared_(1/sqr(smallestExtents(mesh)))
 {}
 
 
