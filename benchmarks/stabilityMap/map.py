@@ -28,6 +28,8 @@ Sweeps (cases built from the tutorials' templates, in runCases/<sweep>/<run>):
   zero-volume-flux frame against the closure's, tolerance 2 %. Why 64 d: in the 16 d cube the
   grain falls into its own wake across the period (ratio 100, Re 1,500: 5.3 % fast, 8.6 % with
   cells of 4 d; 1.6 % in the tall box).
+- grainReynolds: the same box and fluid with one glass grain (density ratio 2.5) of 0.1 to 3 mm,
+  grain Reynolds numbers from about 0.5 to 1,000; quantity and tolerance as densityRatio.
 - swarmTimeStep: the CI-sized 2D swarm (tests/lib/swarm2DSmokeCase: 387 disks of 150 um in the
   tutorial's glycerin-like fluid, 1 outer corrector as the tutorial) for 1 s at time steps 0.005 to
   0.1 s (the tutorial's: 0.01). Quantity: the cloud's fall velocity (mean grain velocity over the
@@ -311,22 +313,30 @@ def sweep_solid_fraction():
             for phi in (0.01, 0.05, 0.1, 0.2, 0.3, 0.36)]
 
 
-def sweep_density_ratio():
-    rows = []
-    d, rho, nu = 1e-3, 998.2, 1.0038068523342016e-06
+def single_grain_row(sweep, name, label, d, ratio):
+    """One grain of diameter d and density ratio `ratio` settling in the tall periodic box of water
+    (see the docstring), its settling velocity against the closure's: the sweep's table row."""
+    rho, nu = 998.2, 1.0038068523342016e-06
     height = 64                                         # in d: see the docstring
     phi = cg.sphere_volume(d) / (16 * d) ** 3          # one grain in the lowest 16 d
     h = 16 * d / 8
-    for ratio in (0.5, 1.5, 2.5, 10, 100, 300):
-        rho_p = ratio * rho
-        reference = closure_settling(phi, d, rho, rho * nu, rho_p)
-        relaxation = abs(reference) / (G * abs(1 - 1 / ratio))   # time to the terminal velocity
-        end = 8 * relaxation
-        dt = min(0.25 * h / abs(reference), end / 200)
-        rows.append(suspension_row("densityRatio", f"ratio{ratio:g}",
-                                   f"rho_p/rho_f {ratio:g} (Re {abs(reference) * d / nu:.3g})", phi, d, rho,
-                                   nu, dt, end, 2, reference, 0.02, rho_p=rho_p, height=height))
-    return rows
+    rho_p = ratio * rho
+    reference = closure_settling(phi, d, rho, rho * nu, rho_p)
+    relaxation = abs(reference) / (G * abs(1 - 1 / ratio))   # time to the terminal velocity
+    end = 8 * relaxation
+    dt = min(0.25 * h / abs(reference), end / 200)
+    return suspension_row(sweep, name, f"{label} (Re {abs(reference) * d / nu:.3g})", phi, d, rho, nu, dt, end, 2,
+                          reference, 0.02, rho_p=rho_p, height=height)
+
+
+def sweep_density_ratio():
+    return [single_grain_row("densityRatio", f"ratio{ratio:g}", f"rho_p/rho_f {ratio:g}", 1e-3, ratio)
+            for ratio in (0.5, 1.5, 2.5, 10, 100, 300)]
+
+
+def sweep_grain_reynolds():
+    return [single_grain_row("grainReynolds", f"d{d * 1e3:g}mm", f"d = {d * 1e3:g} mm", d, 2.5)
+            for d in (1e-4, 3e-4, 1e-3, 3e-3)]
 
 
 def sweep_viscous():
@@ -402,6 +412,8 @@ SWEEPS = {
     "swarmTimeStep": ("Time step (2D swarm, CI size, fall velocity)", sweep_swarm_time_step),
     "densityRatio": ("Density ratio (one grain in a periodic box of water, settling velocity)",
                      sweep_density_ratio),
+    "grainReynolds": ("Grain Reynolds number (one glass grain in a periodic box of water, settling velocity)",
+                      sweep_grain_reynolds),
 }
 HEADER = "| run | measured | reference | tolerance | class | warned | note | wall time |\n|---|---|---|---|---|---|---|---|"
 
