@@ -431,8 +431,7 @@ void Foam::solidPhases::grains::project()
     const scalar dt = mesh_.time().deltaTValue();
     const label nSub = max(cloud.report().subSteps, label(1));
     const bool stepTaken = UgrainLast_.size() == nGrains;
-    List<scalar>& betaFluid = fluidDragCoefficients_;
-    betaFluid.setSize(nGrains);
+    fluidDragCoefficients_.setSize(nGrains);
     List<vector> dragMomentum(nGrains);
     forAll(dragMomentum, i)
     {
@@ -445,7 +444,7 @@ void Foam::solidPhases::grains::project()
             const scalar m = cloud.masses()[i];
             b = -m*std::expm1(-nSub*std::log1p(beta*dt/(nSub*m)))/dt;
         }
-        betaFluid[i] = b;
+        fluidDragCoefficients_[i] = b;
         dragMomentum[i] =
             stepTaken
           ? b*UgrainLast_[i] - beta*(UgrainLast_[i] - ubar)
@@ -462,7 +461,7 @@ void Foam::solidPhases::grains::project()
         }
     }
     scalarField dragDensity;
-    projection_->spread(betaFluid, dragDensity);
+    projection_->spread(fluidDragCoefficients_, dragDensity);
     vectorField dragFlux;
     projection_->spread(dragMomentum, dragFlux);
 
